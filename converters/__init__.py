@@ -1,0 +1,1 @@
+"""WOMD → SUMO scenario conversion. Knows nothing of the planner: the scenario bundle is the contract."""
