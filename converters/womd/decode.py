@@ -53,11 +53,13 @@ def _looks_like_tf_example(data: bytes) -> bool:
     """tf.Example is Features(1){ map<string, Feature>(1) }: three nested field-1 messages, then a key."""
     try:
         pos = 0
-        for _ in range(3):
+        for _ in range(2):
             if data[pos] != 0x0A:
                 return False
             _, pos = _read_varint(data, pos + 1)
-        key_len, pos = _read_varint(data, pos)
+        if data[pos] != 0x0A:
+            return False
+        key_len, pos = _read_varint(data, pos + 1)
         key = data[pos:pos + key_len]
         return 0 < key_len == len(key) and key.isascii() and key.decode().isprintable()
     except (IndexError, UnicodeDecodeError):
@@ -137,7 +139,8 @@ def _validity_gaps(tracks: Tracks) -> list[str]:
             continue
         holes = np.flatnonzero(~valid[idx[0]:idx[-1] + 1]) + idx[0]
         if holes.size:
-            kind = ObjectType(int(tracks.object_type[i])).name.lower() if tracks.object_type[i] in ObjectType._value2member_map_ else "object"
+            code = int(tracks.object_type[i])
+            kind = ObjectType(code).name.lower() if code in ObjectType._value2member_map_ else "object"
             issues.append(f"track {tracks.ids[i]} ({kind}) has validity gaps: {holes.size} invalid steps "
                           f"between its first and last valid step ({int(holes[0])}..{int(holes[-1])})")
     return issues

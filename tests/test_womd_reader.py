@@ -1,0 +1,282 @@
+"""The WOMD reader: framing, CRCs, decoding against a schema-free oracle, bad input, the CLI."""
+
+from __future__ import annotations
+
+import dataclasses
+import struct
+import tracemalloc
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from converters.errors import RecordError
+from converters.womd import (
+    TFRecordFile,
+    decode_scenario,
+    encode_scenario,
+    iter_scenarios,
+    read_scenario,
+    scan_scenarios,
+    write_tfrecord,
+)
+from converters.womd.tfrecord import masked_crc32c
+from converters.womd.types import Lane, ObjectType, Scenario, SignalTable, Tracks
+from scorp_sumo.cli import main
+
+import wire
+
+FEATURE_KINDS = {3: "lane", 4: "road_line", 5: "road_edge", 7: "stop_sign", 8: "crosswalk", 9: "speed_bump",
+                 10: "driveway"}
+
+
+def tiny_scenario(num_steps: int = 91) -> Scenario:
+    """Two chained lanes and one vehicle driving along them at 10 m/s."""
+    xs = np.arange(0.0, 50.5, 0.5)
+    first = np.stack([xs, np.zeros_like(xs), np.zeros_like(xs)], axis=1)
+    second = first + [50.0, 0.0, 0.0]
+    lanes = {
+        1: Lane(1, first, 2, 25.0, False, exit_lanes=(2,)),
+        2: Lane(2, second, 2, 25.0, False, entry_lanes=(1,)),
+    }
+    t = np.arange(num_steps) * 0.1
+    ones = np.ones((1, num_steps))
+    tracks = Tracks(
+        ids=np.array([7]), object_type=np.array([ObjectType.VEHICLE], np.int8),
+        x=(10.0 * t)[None], y=0.0 * ones, z=0.0 * ones,
+        length=(4.5 * ones).astype(np.float32), width=(1.9 * ones).astype(np.float32),
+        height=(1.6 * ones).astype(np.float32), heading=(0 * ones).astype(np.float32),
+        vx=(10 * ones).astype(np.float32), vy=(0 * ones).astype(np.float32), valid=ones > 0,
+    )
+    signals = SignalTable(np.zeros(0, np.int64), np.zeros((num_steps, 0), np.int8),
+                          np.zeros((num_steps, 0), bool), np.zeros((0, 3)))
+    return Scenario("tiny", t, 10, 0, tracks, lanes, {}, {}, {}, {}, {}, {}, signals)
+
+
+def write_records(path: Path, scenarios: list[Scenario]) -> Path:
+    write_tfrecord(path, [encode_scenario(s) for s in scenarios])
+    return path
+
+
+# --- real record against the schema-free oracle -------------------------------------------------------
+
+def test_real_record_matches_generic_wire_decode(real_record: Path) -> None:
+    data = TFRecordFile(real_record).read(0)
+    top = wire.fields(data)
+    scenario = decode_scenario(data, str(real_record))
+
+    assert scenario.scenario_id == top[5][0][1].decode()
+    assert scenario.timestamps_seconds.tolist() == wire.doubles(top[1])
+    assert scenario.current_time_index == top[10][0][1]
+    assert scenario.sdc_track_index == top[6][0][1]
+    assert list(scenario.objects_of_interest) == wire.varints(top.get(4, []))
+    assert [p.track_index for p in scenario.tracks_to_predict] == [
+        wire.fields(v)[1][0][1] for _, v in top[11]]
+
+    tracks = wire.messages(data, 2)
+    assert scenario.tracks.num_tracks == len(tracks)
+    assert scenario.tracks.ids.tolist() == [t[1][0][1] for t in tracks]
+    assert Counter(scenario.tracks.object_type.tolist()) == Counter(t[2][0][1] for t in tracks)
+    assert all(len(t[3]) == scenario.num_steps for t in tracks)
+    # Positions of one track, state by state: center_x is field 2 (fixed64 double).
+    states = [wire.fields(v) for _, v in tracks[5][3]]
+    xs = [struct.unpack("<d", s[2][0][1])[0] if 2 in s else 0.0 for s in states]
+    np.testing.assert_array_equal(scenario.tracks.x[5], xs)
+    assert scenario.tracks.valid[5].tolist() == [bool(s[11][0][1]) if 11 in s else False for s in states]
+
+    kinds: Counter[str] = Counter()
+    lane_points = exit_links = 0
+    for feature in wire.messages(data, 8):
+        (number,) = [n for n in feature if n in FEATURE_KINDS]
+        kinds[FEATURE_KINDS[number]] += 1
+        if number == 3:
+            lane = wire.fields(feature[3][0][1])
+            lane_points += len(lane.get(8, []))
+            exit_links += len(wire.varints(lane.get(10, [])))
+    assert len(scenario.lanes) == kinds["lane"]
+    assert len(scenario.road_lines) == kinds["road_line"]
+    assert len(scenario.road_edges) == kinds["road_edge"]
+    assert len(scenario.stop_signs) == kinds["stop_sign"]
+    assert len(scenario.crosswalks) == kinds["crosswalk"]
+    assert len(scenario.speed_bumps) == kinds["speed_bump"]
+    assert len(scenario.driveways) == kinds["driveway"]
+    assert sum(len(lane.polyline) for lane in scenario.lanes.values()) == lane_points
+    assert sum(len(lane.exit_lanes) for lane in scenario.lanes.values()) == exit_links
+
+    dynamic = wire.messages(data, 7)
+    assert scenario.signals.states.shape[0] == len(dynamic)
+    assert int(scenario.signals.observed.sum()) == sum(len(d.get(1, [])) for d in dynamic)
+    lane_ids = {wire.fields(v)[1][0][1] for d in dynamic for _, v in d.get(1, [])}
+    assert set(scenario.signals.lane_ids.tolist()) == lane_ids
+
+
+def test_real_record_issues_name_file_and_record(real_record: Path) -> None:
+    scenario = read_scenario(real_record)
+    single = [lid for lid, lane in scenario.lanes.items() if len(lane.polyline) == 1]
+    assert single, "the real record holds a single-point lane"
+    assert any(f"lane {single[0]} has 1 point" in msg for msg in scenario.issues)
+    assert all(msg.startswith(f"{real_record}: record 0: ") for msg in scenario.issues)
+
+
+def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
+    scenario = read_scenario(real_record)
+    again = decode_scenario(encode_scenario(scenario))
+    assert again.scenario_id == scenario.scenario_id
+    for f in dataclasses.fields(Tracks):
+        np.testing.assert_array_equal(getattr(again.tracks, f.name), getattr(scenario.tracks, f.name))
+    assert again.lanes.keys() == scenario.lanes.keys()
+    for lid, lane in scenario.lanes.items():
+        np.testing.assert_array_equal(again.lanes[lid].polyline, lane.polyline)
+        assert again.lanes[lid].exit_lanes == lane.exit_lanes
+        assert again.lanes[lid].left_neighbors == lane.left_neighbors
+    np.testing.assert_array_equal(again.signals.states, scenario.signals.states)
+    assert encode_scenario(again) == encode_scenario(scenario)
+
+
+# --- framing ------------------------------------------------------------------------------------
+
+def test_masked_crc_matches_tfrecord_definition() -> None:
+    # Independent bitwise CRC-32C (Castagnoli, reflected 0x82F63B78), then TFRecord's mask.
+    def crc32c(data: bytes) -> int:
+        crc = 0xFFFFFFFF
+        for byte in data:
+            crc ^= byte
+            for _ in range(8):
+                crc = (crc >> 1) ^ (0x82F63B78 if crc & 1 else 0)
+        return crc ^ 0xFFFFFFFF
+
+    for data in (b"", b"123456789", bytes(range(256))):
+        c = crc32c(data)
+        assert masked_crc32c(data) == ((((c >> 15) | (c << 17)) & 0xFFFFFFFF) + 0xA282EAD8) & 0xFFFFFFFF
+    assert crc32c(b"123456789") == 0xE3069283  # the published CRC-32C check value
+
+
+def test_seek_reads_nth_record_and_streams(tmp_path: Path) -> None:
+    base = tiny_scenario()
+    scenarios = [dataclasses.replace(base, scenario_id=f"s{i}") for i in range(5)]
+    path = write_records(tmp_path / "five.tfrecord", scenarios)
+    assert len(TFRecordFile(path)) == 5
+    assert read_scenario(path, 3).scenario_id == "s3"
+    assert [s.scenario_id for s in iter_scenarios(path)] == [f"s{i}" for i in range(5)]
+    with pytest.raises(IndexError, match="out of range"):
+        read_scenario(path, 5)
+
+
+def test_iteration_holds_one_record_at_a_time(tmp_path: Path) -> None:
+    record = encode_scenario(tiny_scenario())
+    path = tmp_path / "many.tfrecord"
+    write_tfrecord(path, [record] * 40)
+    tracemalloc.start()
+    count = sum(1 for _ in TFRecordFile(path))
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    assert count == 40
+    assert peak < 4 * len(record) < path.stat().st_size / 5
+
+
+# --- bad input ----------------------------------------------------------------------------------
+
+def test_truncated_file(tmp_path: Path) -> None:
+    path = write_records(tmp_path / "t.tfrecord", [tiny_scenario()])
+    path.write_bytes(path.read_bytes()[:-100])
+    with pytest.raises(RecordError, match=r"t\.tfrecord: record 0: truncated"):
+        list(iter_scenarios(path))
+
+
+def test_flipped_byte_fails_data_crc(tmp_path: Path) -> None:
+    path = write_records(tmp_path / "f.tfrecord", [tiny_scenario()] * 3)
+    raw = bytearray(path.read_bytes())
+    second = TFRecordFile(path).offsets()[1]
+    raw[second + 40] ^= 0x01
+    path.write_bytes(bytes(raw))
+    with pytest.raises(RecordError, match=r"record 1: data CRC mismatch"):
+        list(iter_scenarios(path))
+    # --skip-invalid semantics: the other records still decode.
+    assert len(list(iter_scenarios(path, skip_invalid=True))) == 2
+    kinds = [type(item).__name__ for _, item in scan_scenarios(path)]
+    assert kinds == ["Scenario", "RecordError", "Scenario"]
+
+
+def test_flipped_length_byte_is_unrecoverable(tmp_path: Path) -> None:
+    path = write_records(tmp_path / "l.tfrecord", [tiny_scenario()] * 2)
+    raw = bytearray(path.read_bytes())
+    raw[2] ^= 0x10
+    path.write_bytes(bytes(raw))
+    with pytest.raises(RecordError, match="length CRC mismatch") as info:
+        list(iter_scenarios(path, skip_invalid=True))
+    assert not info.value.recoverable
+
+
+def test_empty_file(tmp_path: Path) -> None:
+    path = tmp_path / "empty.tfrecord"
+    path.write_bytes(b"")
+    with pytest.raises(RecordError, match="empty file"):
+        list(iter_scenarios(path))
+
+
+def tf_example_bytes() -> bytes:
+    """A minimal tf.Example: features { feature { key: 'roadgraph_samples/xyz' value { float_list } } }."""
+    floats = wire.length_delimited(1, struct.pack("<3f", 1.0, 2.0, 3.0))  # FloatList.value, packed
+    feature = wire.length_delimited(2, floats)  # Feature.float_list
+    entry = wire.length_delimited(1, b"roadgraph_samples/xyz") + wire.length_delimited(2, feature)
+    return wire.length_delimited(1, wire.length_delimited(1, entry))
+
+
+def test_tf_example_flavour_is_detected(tmp_path: Path) -> None:
+    path = tmp_path / "example.tfrecord"
+    write_tfrecord(path, [tf_example_bytes()])
+    with pytest.raises(RecordError, match=r"record 0: record is a tf\.Example"):
+        read_scenario(path)
+
+
+def test_garbage_record_is_not_a_scenario(tmp_path: Path) -> None:
+    path = tmp_path / "garbage.tfrecord"
+    write_tfrecord(path, [b"\xff" * 64])
+    with pytest.raises(RecordError, match="not a Scenario proto"):
+        read_scenario(path)
+
+
+def test_track_with_wrong_state_count_is_an_error() -> None:
+    s = tiny_scenario()
+    data = encode_scenario(dataclasses.replace(s, timestamps_seconds=s.timestamps_seconds[:50]))
+    with pytest.raises(RecordError, match="track 7 has 91 states, scenario has 50 timestamps"):
+        decode_scenario(data, "x.tfrecord", 4)
+
+
+def test_single_point_lane_dangling_reference_and_gaps_are_reported() -> None:
+    s = tiny_scenario()
+    lanes = dict(s.lanes)
+    lanes[2] = dataclasses.replace(lanes[2], polyline=lanes[2].polyline[:1], exit_lanes=(99,))
+    valid = s.tracks.valid.copy()
+    valid[0, 30:33] = False
+    bad = dataclasses.replace(s, lanes=lanes, tracks=dataclasses.replace(s.tracks, valid=valid))
+    issues = decode_scenario(encode_scenario(bad), "bad.tfrecord", 2).issues
+    assert "bad.tfrecord: record 2: lane 2 has 1 point(s): no centreline" in issues
+    assert "bad.tfrecord: record 2: lane 2 exit_lanes references missing lane 99" in issues
+    assert any("track 7 (vehicle) has validity gaps: 3 invalid steps" in msg for msg in issues)
+    assert not decode_scenario(encode_scenario(s)).issues
+
+
+# --- the command line ---------------------------------------------------------------------------
+
+def test_inspect_prints_summary(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = write_records(tmp_path / "ok.tfrecord", [tiny_scenario()])
+    assert main(["inspect", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "scenario tiny" in out
+    assert "tracks: 1 (vehicle 1)" in out
+    assert "map: 2 lanes (surface_street 2)" in out
+    assert "time: 91 steps, 0.00-9.00 s, current index 10 (1.00 s)" in out
+
+
+def test_inspect_bad_record_one_line_error_and_skip(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "mixed.tfrecord"
+    write_tfrecord(path, [encode_scenario(tiny_scenario()), tf_example_bytes(), encode_scenario(tiny_scenario())])
+    assert main(["inspect", str(path)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"scorp inspect: error: {path}: record 1: record is a tf.Example")
+    assert main(["inspect", "--skip-invalid", str(path)]) == 0
+    captured = capsys.readouterr()
+    assert captured.out.count("scenario tiny") == 2
+    assert "2 scenarios read, 1 bad records skipped" in captured.err
