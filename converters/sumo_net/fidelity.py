@@ -1,0 +1,113 @@
+"""Reading the built network back and measuring it against the WOMD map: topology kept, shape gaps."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+import sumolib
+
+from converters.sumo_net.topology import ConnectionSpec, NetPlan
+
+
+@dataclass(frozen=True)
+class BuiltConnection:
+    """A planned connection as netconvert built it: SUMO lane ids (via: internal lanes in driving order)."""
+
+    spec: ConnectionSpec
+    from_lane: str
+    to_lane: str
+    via: tuple[str, ...]
+    tls: str
+    link_index: int  # -1 where no traffic light controls it
+
+
+def read_net(path: str) -> sumolib.net.Net:
+    return sumolib.net.readNet(str(path), withInternal=True, withPrograms=True)
+
+
+def built_connections(plan: NetPlan, net: sumolib.net.Net) -> list[BuiltConnection]:
+    """The planned connections that exist in the net (a missing one is simply absent)."""
+    out = []
+    for spec in plan.connections:
+        if not (net.hasEdge(spec.from_edge) and net.hasEdge(spec.to_edge)):
+            continue
+        lane = net.getEdge(spec.from_edge).getLanes()[spec.from_lane]
+        target = f"{spec.to_edge}_{spec.to_lane}"
+        for c in lane.getOutgoing():
+            if c.getToLane().getID() == target:
+                out.append(BuiltConnection(spec, lane.getID(), target, _via_chain(net, c.getViaLaneID()),
+                                           c.getTLSID() or "", c.getTLLinkIndex() if c.getTLSID() else -1))
+                break
+    return out
+
+
+def _via_chain(net: sumolib.net.Net, first: str) -> tuple[str, ...]:
+    """Internal lanes from `first` on until a normal lane (SUMO splits some at internal junctions)."""
+    chain = []
+    lane_id = first
+    while lane_id and lane_id.startswith(":") and lane_id not in chain:
+        chain.append(lane_id)
+        nxt = [c.getViaLaneID() or c.getToLane().getID() for c in net.getLane(lane_id).getOutgoing()]
+        lane_id = nxt[0] if nxt else ""
+    return tuple(chain)
+
+
+def topology_figures(plan: NetPlan, built: list[BuiltConnection]) -> dict:
+    """Share of WOMD exit links between kept lanes that SUMO holds as lane-to-lane connections."""
+    kept = {(a, b) for a, b in plan.graph.exit_links if a not in plan.dropped_lanes and b not in plan.dropped_lanes}
+    realised = {link for b in built for link in b.spec.links} & kept
+    missing = sorted(kept - realised)
+    return {
+        "exit_links": len(kept),
+        "exit_links_kept": len(realised),
+        "topology_pct": round(100.0 * len(realised) / len(kept), 3) if kept else 100.0,
+        "links_missing": [list(m) for m in missing[:50]],
+    }
+
+
+def lane_shapes(plan: NetPlan, net: sumolib.net.Net, built: list[BuiltConnection]) -> dict[int, list[str]]:
+    """WOMD lane → the SUMO lanes (normal, or internal for intersection lanes) that carry it."""
+    out: dict[int, list[str]] = {lid: [f"{e}_{i}" for e, i in places] for lid, places in plan.lane_pieces.items()}
+    for b in built:
+        for lid in b.spec.via:
+            out.setdefault(lid, []).extend(v for v in b.via if v not in out[lid])
+    return out
+
+
+def shape_gaps(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list[str]],
+               built: list[BuiltConnection]) -> dict[int, np.ndarray]:
+    """WOMD lane → (P,) plan distance of each of its centreline points to the SUMO lanes carrying it.
+
+    The stretches netconvert hands to a node (between a lane's end and the next lane's start) count as
+    carried by the internal lanes of the connections leaving and entering that lane.
+    """
+    around: dict[str, list[str]] = {}
+    for b in built:
+        around.setdefault(b.from_lane, []).extend(b.via)
+        around.setdefault(b.to_lane, []).extend(b.via)
+    gaps = {}
+    for lid, lanes in carriers.items():
+        ids = set(lanes) | {v for lane in lanes for v in around.get(lane, ())}
+        lines = [shapely.LineString(net.getLane(i).getShape()) for i in ids if len(net.getLane(i).getShape()) > 1]
+        if not lines:
+            continue
+        pts = shapely.points(plan.graph.polylines[lid][:, :2])
+        gaps[lid] = shapely.distance(pts, shapely.MultiLineString(lines))
+    return gaps
+
+
+def gap_figures(gaps: dict[int, np.ndarray], lanes_total: int) -> dict:
+    """p50/p90/max of all point gaps (metres) and the lanes with the largest ones."""
+    if not gaps:
+        return {"shape_gap_m": None, "lanes_measured": 0}
+    allg = np.concatenate(list(gaps.values()))
+    worst = sorted(((float(g.max()), lid) for lid, g in gaps.items()), reverse=True)[:5]
+    return {
+        "shape_gap_m": {"p50": round(float(np.percentile(allg, 50)), 4),
+                        "p90": round(float(np.percentile(allg, 90)), 4), "max": round(float(allg.max()), 4)},
+        "lanes_measured": len(gaps),
+        "lanes_unmeasured": lanes_total - len(gaps),
+        "worst_lanes": [{"lane": lid, "max_gap_m": round(g, 3)} for g, lid in worst],
+    }
