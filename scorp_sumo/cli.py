@@ -8,6 +8,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from converters.errors import ConversionError, RecordError
+from scorp_sumo.config import add_config_arguments, config_from_args
 
 
 def _cmd_inspect(args: argparse.Namespace) -> int:
@@ -42,7 +43,69 @@ def _add_inspect(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_cmd_inspect)
 
 
-SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect,)
+def _cmd_convert(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from converters.agents import AgentConfig
+    from converters.convert import Configs, ConvertConfig, convert_all, jobs, summary_line
+    from converters.routes import RouteConfig
+    from converters.sumo_net import NetworkConfig
+    from converters.womd.decode import scenario_files
+
+    configs = Configs(
+        convert=config_from_args(ConvertConfig, args), network=config_from_args(NetworkConfig, args, "net_"),
+        agents=config_from_args(AgentConfig, args, "agents_"), routes=config_from_args(RouteConfig, args, "routes_"),
+    )
+    paths = scenario_files(args.inputs)
+    missing = [p for p in paths if not p.is_file()]
+    if missing:
+        raise ConversionError(f"{missing[0]}: no such file")
+    if not paths:
+        raise ConversionError(f"{' '.join(map(str, args.inputs))}: no TFRecord files found")
+    args.out.mkdir(parents=True, exist_ok=True)
+    total = sum(1 for _ in jobs(paths))
+    outcomes = []
+    with tqdm(total=total, unit="scenario", desc="convert", disable=None, file=sys.stderr) as bar:
+        for outcome in convert_all(paths, args.out, configs, args.workers, args.force):
+            outcomes.append(outcome)
+            bar.update(1)
+            if outcome.status == "failed" or (outcome.status == "invalid" and not args.skip_invalid):
+                tqdm.write(f"failed: {outcome.message}", file=sys.stderr)
+            elif outcome.status == "invalid":
+                tqdm.write(f"skipped invalid record: {outcome.message}", file=sys.stderr)
+            elif outcome.status == "converted" and args.verbose:
+                tqdm.write(f"converted {outcome.scenario_id} -> {args.out / outcome.folder}", file=sys.stderr)
+    print(f"{summary_line(outcomes)} -> {args.out}")
+    bad = [o for o in outcomes if o.status == "failed" or (o.status == "invalid" and not args.skip_invalid)]
+    return 1 if bad else 0
+
+
+def _add_convert(sub: argparse._SubParsersAction) -> None:
+    from converters.agents import AgentConfig
+    from converters.convert import ConvertConfig
+    from converters.routes import RouteConfig
+    from converters.sumo_net import NetworkConfig
+
+    p = sub.add_parser("convert", help="convert WOMD scenarios into SUMO scenario bundles",
+                       description="Convert every scenario of the given WOMD TFRecord files into a scenario "
+                                   "bundle (SUMO net, routes, sumocfg, logged tracks, map, signals, report) "
+                                   "under --out. Complete bundles are skipped unless --force; a failing "
+                                   "scenario is reported and the others go on; the exit code is 1 if any failed.")
+    p.add_argument("inputs", nargs="+", type=Path, help="TFRecord files (or folders of them)")
+    p.add_argument("--out", type=Path, required=True, help="folder that receives one bundle folder per scenario")
+    p.add_argument("--workers", type=int, default=1, help="worker processes (default: 1)")
+    p.add_argument("--force", action="store_true", help="rebuild bundles that are already complete")
+    p.add_argument("--skip-invalid", action="store_true",
+                   help="skip bad records (reported) instead of counting them as failures")
+    p.add_argument("-v", "--verbose", action="store_true", help="print a line per converted scenario")
+    add_config_arguments(p, ConvertConfig)
+    add_config_arguments(p, NetworkConfig, "net_")
+    add_config_arguments(p, AgentConfig, "agents_")
+    add_config_arguments(p, RouteConfig, "routes_")
+    p.set_defaults(func=_cmd_convert)
+
+
+SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect, _add_convert)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -38,6 +38,11 @@ def add_config_arguments(parser: argparse.ArgumentParser, cls: type, prefix: str
         if kind is bool:
             group.add_argument(flag, dest=prefix + f.name, action=argparse.BooleanOptionalAction,
                                default=default, help=text)
+        elif typing.get_origin(kind) is tuple:
+            # tuple[str, ...]: each occurrence adds one value (--flag=--opt for values that start with '-').
+            (item, *_) = typing.get_args(kind)
+            group.add_argument(flag, dest=prefix + f.name, type=item, action="append", default=None,
+                               help=f"{text} (repeatable; default: {' '.join(map(str, default)) or 'none'})")
         else:
             group.add_argument(flag, dest=prefix + f.name, type=kind, default=default,
                                help=f"{text} (default: {default})".strip())
@@ -45,5 +50,17 @@ def add_config_arguments(parser: argparse.ArgumentParser, cls: type, prefix: str
 
 def config_from_args(cls: type[T], args: argparse.Namespace, prefix: str = "") -> T:
     """Build ``cls`` from the options that `add_config_arguments` added."""
-    values = {f.name: getattr(args, prefix + f.name) for f in dataclasses.fields(cls) if f.init}  # type: ignore[arg-type]
-    return cls(**values)
+    values = {}
+    for f in dataclasses.fields(cls):  # type: ignore[arg-type]
+        if not f.init:
+            continue
+        value = getattr(args, prefix + f.name)
+        if isinstance(value, list):
+            value = tuple(value)
+        elif value is None and f.default is not dataclasses.MISSING:
+            value = f.default
+        values[f.name] = value
+    try:
+        return cls(**values)
+    except ValueError as err:
+        raise SystemExit(f"error: {err}") from None

@@ -1,0 +1,1 @@
+"""Geometry shared by conversion and checks: oriented boxes and signed distance to road edges."""

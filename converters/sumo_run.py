@@ -1,0 +1,93 @@
+"""Running the `sumo` binary of the eclipse-sumo package on a converted scenario, as a check."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+import sumo
+
+
+def sumo_binary(name: str = "sumo") -> str:
+    """Path of a SUMO tool (sumo, netconvert, duarouter) from the eclipse-sumo package."""
+    return os.path.join(sumo.SUMO_HOME, "bin", name)
+
+
+@dataclass(frozen=True)
+class SumoCheck:
+    """What a plain SUMO run of a scenario showed."""
+
+    errors: tuple[str, ...]
+    warnings: int
+    teleports: int
+    collisions: int
+    inserted_at_begin: int
+    running_at_end: int
+
+    def as_dict(self) -> dict:
+        return {"errors": list(self.errors), "warnings": self.warnings, "teleports": self.teleports,
+                "collisions": self.collisions, "inserted_at_begin": self.inserted_at_begin,
+                "running_at_end": self.running_at_end}
+
+
+def run_scenario(sumocfg: Path, begin: float, duration: float, timeout_s: float = 120.0) -> SumoCheck:
+    """Run ``sumocfg`` from ``begin`` for ``duration`` seconds with teleporting off; count what happened."""
+    with tempfile.TemporaryDirectory(prefix="scorp-sumo-check-") as tmp:
+        tmp = Path(tmp)
+        cmd = [sumo_binary(), "-c", str(sumocfg), "--begin", f"{begin:.2f}", "--end", f"{begin + duration:.2f}",
+               "--time-to-teleport", "-1", "--no-step-log", "true",
+               "--message-log", str(tmp / "messages.log"), "--error-log", str(tmp / "errors.log"),
+               "--summary-output", str(tmp / "summary.xml"), "--statistic-output", str(tmp / "stats.xml")]
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s, check=False)
+        log = (tmp / "errors.log").read_text() if (tmp / "errors.log").exists() else proc.stderr
+        errors = tuple(line for line in log.splitlines() if line.startswith("Error"))
+        if proc.returncode != 0 and not errors:
+            errors = (f"sumo exited with code {proc.returncode}: {(proc.stderr or proc.stdout).strip()[:300]}",)
+        warnings = sum(line.startswith("Warning") for line in log.splitlines())
+        steps = ET.parse(tmp / "summary.xml").getroot().findall("step") if (tmp / "summary.xml").exists() else []
+        stats = ET.parse(tmp / "stats.xml").getroot() if (tmp / "stats.xml").exists() else None
+    first = steps[0] if steps else None
+    last = steps[-1] if steps else None
+    teleports = _stat(stats, "teleports", "total")
+    collisions = _stat(stats, "safety", "collisions")
+    return SumoCheck(
+        errors=errors, warnings=warnings, teleports=teleports, collisions=collisions,
+        inserted_at_begin=int(first.get("inserted", 0)) if first is not None else 0,
+        running_at_end=int(last.get("running", 0)) if last is not None else 0,
+    )
+
+
+def _stat(stats: ET.Element | None, tag: str, attribute: str) -> int:
+    node = stats.find(tag) if stats is not None else None
+    return int(node.get(attribute, 0)) if node is not None else 0
+
+
+def sumocfg_xml(net: str, routes: str, begin: float, end: float, step: float, seed: int) -> str:
+    """A .sumocfg that plain sumo / sumo-gui open: research defaults (no teleports, collision warnings)."""
+    return f"""<?xml version="1.0" encoding="UTF-8"?>
+<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" \
+xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
+    <input>
+        <net-file value="{net}"/>
+        <route-files value="{routes}"/>
+    </input>
+    <time>
+        <begin value="{begin:.2f}"/>
+        <end value="{end:.2f}"/>
+        <step-length value="{step:.2f}"/>
+    </time>
+    <processing>
+        <time-to-teleport value="-1"/>
+        <collision.action value="warn"/>
+        <collision.check-junctions value="true"/>
+        <collision.mingap-factor value="0"/>
+    </processing>
+    <random_number>
+        <seed value="{seed}"/>
+    </random_number>
+</configuration>
+"""
