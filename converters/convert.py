@@ -35,7 +35,7 @@ from converters.errors import ConversionError, RecordError
 from converters.geometry.boxes import box_corners
 from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
-from converters.routes import RouteConfig, RouteError, VehicleRoute, match_vehicle, routes_xml
+from converters.routes import LaneIndex, RouteConfig, RouteError, VehicleRoute, match_vehicle, routes_xml
 from converters.sumo_net import NetworkConfig, NetworkResult, build_network, signal_row
 from converters.sumo_run import run_scenario, sumocfg_xml
 from converters.womd.decode import read_scenario
@@ -138,13 +138,14 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
 
         t0 = time.perf_counter()
         net = sumolib.net.readNet(str(tmp / FILES["net"]), withInternal=False)
+        lanes = LaneIndex(net)
         routes: list[VehicleRoute] = []
         reasons: dict[int, str] = {}
         for plan in plans:
             if plan.disposition != "routed":
                 continue
             try:
-                routes.append(match_vehicle(scenario, plan, net, configs.routes))
+                routes.append(match_vehicle(scenario, plan, net, lanes, configs.routes))
             except RouteError as err:
                 reasons[plan.index] = str(err)
         seconds["map_matching"] = time.perf_counter() - t0
@@ -155,7 +156,7 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
         roles = [p.roles for p in plans]
         begin = scenario.current_time_index * DT
         end = (scenario.num_steps - 1) * DT
-        (tmp / FILES["routes"]).write_text(routes_xml(routes, DT, configs.routes))
+        (tmp / FILES["routes"]).write_text(routes_xml(routes, DT, configs.routes, scenario.current_time_index))
         (tmp / FILES["sumocfg"]).write_text(
             sumocfg_xml(FILES["net"], FILES["routes"], begin, end, DT, configs.convert.seed))
         np.savez(tmp / FILES["tracks"],

@@ -9,14 +9,13 @@ position (SUMO positions the front bumper) and speed of the log.
 
 from __future__ import annotations
 
-import itertools
 import math
 from dataclasses import dataclass, field
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+import shapely
 import sumolib
-from sumolib.geomhelper import polygonOffsetWithMinimumDistanceToPoint
 from sumolib.route import mapTrace
 
 from converters.agents import AgentPlan
@@ -62,6 +61,10 @@ class VehicleRoute:
     width: float
     height: float
     speed_factor: float  # logged top speed over the route's speed limits: drivers who speed keep doing so
+
+
+# A vehicle's front may stand this far past the end of its lane (over the stop line) and still depart there.
+_NOSE_OVER_STOP_LINE_M = 3.0
 
 
 class RouteError(ValueError):
@@ -111,47 +114,69 @@ def extend(edges: list, length_m: float, vclass: str = "passenger") -> list:
     return out
 
 
-def _candidate_edges(net: sumolib.net.Net, x: float, y: float, heading: float, config: RouteConfig) -> list[str]:
-    """Edges with a passenger lane within the search radius whose direction there is near ``heading``."""
-    out = []
-    for lane, _ in net.getNeighboringLanes(x, y, config.search_radius_m):
-        if not lane.allows("passenger"):
-            continue
-        shape = lane.getShape()
-        offset = polygonOffsetWithMinimumDistanceToPoint((x, y), shape, perpendicular=False)
-        direction = _direction_at(shape, offset)
-        if abs(math.remainder(direction - heading, math.tau)) <= math.radians(config.max_heading_diff_deg):
-            edge_id = lane.getEdge().getID()
-            if edge_id not in out:
-                out.append(edge_id)
-    return out
+class LaneIndex:
+    """Segments of every passenger lane of a net, for vectorised candidate look-ups.
+
+    sumolib's per-lane geometry is pure Python; looking up the candidates of all trace points of all
+    vehicles at once through a shapely tree is ~50x faster.
+    """
+
+    def __init__(self, net: sumolib.net.Net) -> None:
+        starts, ends, edge_ids = [], [], []
+        self.edges: list[str] = []
+        for edge in net.getEdges(withInternal=False):
+            for lane in edge.getLanes():
+                if not lane.allows("passenger"):
+                    continue
+                shape = np.asarray(lane.getShape(), np.float64)[:, :2]
+                starts.append(shape[:-1])
+                ends.append(shape[1:])
+                edge_ids.append(np.full(len(shape) - 1, len(self.edges)))
+            self.edges.append(edge.getID())
+        self.start = np.concatenate(starts)
+        self.end = np.concatenate(ends)
+        self.edge = np.concatenate(edge_ids)
+        d = self.end - self.start
+        self.heading = np.arctan2(d[:, 1], d[:, 0])
+        self.tree = shapely.STRtree(shapely.linestrings(np.stack([self.start, self.end], axis=1)))
+
+    def candidates(self, xy: np.ndarray, heading: np.ndarray, radius: float, max_dh_rad: float) -> list[list[str]]:
+        """(P, 2) points, (P,) headings → per point, the edges with a lane within ``radius`` in that heading."""
+        pts, seg = self.tree.query(shapely.points(xy), predicate="dwithin", distance=radius)
+        dh = np.abs(np.remainder(self.heading[seg] - heading[pts] + np.pi, 2 * np.pi) - np.pi)
+        keep = dh <= max_dh_rad
+        out: list[list[str]] = [[] for _ in range(len(xy))]
+        for p, e in zip(pts[keep].tolist(), self.edge[seg[keep]].tolist(), strict=True):
+            name = self.edges[e]
+            if name not in out[p]:
+                out[p].append(name)
+        return out
 
 
-def _direction_at(shape: list[tuple[float, float]], offset: float) -> float:
-    """Heading (radians CCW from +x) of a polyline at arc length ``offset``."""
-    travelled = 0.0
-    for (x0, y0), (x1, y1) in itertools.pairwise(shape):
-        seg = math.hypot(x1 - x0, y1 - y0)
-        if travelled + seg >= offset or (x1, y1) == shape[-1]:
-            return math.atan2(y1 - y0, x1 - x0)
-        travelled += seg
-    return 0.0
+def _departure(t, i: int, steps: np.ndarray, edges: list) -> tuple[int, int, int, float]:
+    """(step, route edge index, lane index, position) of the vehicle's first state on a route lane.
+
+    SUMO cannot insert vehicles on junction-internal lanes: a vehicle inside a junction at the current
+    time departs at its first later step where its front bumper lies on a lane of its route.
+    """
+    for k in steps.tolist():
+        length, heading = float(t.length[i, k]), float(t.heading[i, k])
+        front = (t.x[i, k] + 0.5 * length * math.cos(heading), t.y[i, k] + 0.5 * length * math.sin(heading))
+        for j in range(min(3, len(edges))):
+            for lane in edges[j].getLanes():
+                if not lane.allows("passenger"):
+                    continue
+                pos, dist = lane.getClosestLanePosAndDist(front)
+                if 0.0 < pos < lane.getLength() and dist <= 0.5 * lane.getWidth() + 0.5:
+                    return k, j, lane.getIndex(), pos
+                if pos >= lane.getLength() and dist <= _NOSE_OVER_STOP_LINE_M:
+                    # Queued with its nose over the stop line, where the junction begins.
+                    return k, j, lane.getIndex(), lane.getLength() - 0.1
+    raise RouteError("never on a lane of its route (inside junctions for all its logged steps)")
 
 
-def _depart_lane(edge, front_xy: tuple[float, float]) -> tuple[int, float]:
-    best = None
-    for lane in edge.getLanes():
-        if not lane.allows("passenger"):
-            continue
-        pos, dist = lane.getClosestLanePosAndDist(front_xy)
-        if best is None or dist < best[2]:
-            best = (lane.getIndex(), min(max(pos, 0.0), lane.getLength()), dist)
-    if best is None:
-        raise RouteError(f"first edge {edge.getID()} has no lane for passenger cars")
-    return best[0], best[1]
-
-
-def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, config: RouteConfig) -> VehicleRoute:
+def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lanes: LaneIndex,
+                  config: RouteConfig) -> VehicleRoute:
     """Route one vehicle; raises RouteError with the reason when it cannot be routed.
 
     The whole valid trace (history included) is matched, then the route starts at the edge the vehicle
@@ -162,13 +187,15 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, con
     t, i = scenario.tracks, plan.index
     steps = np.flatnonzero(t.valid[i])
     picked = np.union1d(steps[:: config.trace_stride], [steps[-1], plan.depart_step])
+    xy = np.stack([t.x[i, picked], t.y[i, picked]], axis=1)
+    found = lanes.candidates(xy, t.heading[i, picked].astype(np.float64), config.search_radius_m,
+                             math.radians(config.max_heading_diff_deg))
     trace, vias, trace_steps = [], {}, []
-    for k in picked:
-        candidates = _candidate_edges(net, float(t.x[i, k]), float(t.y[i, k]), float(t.heading[i, k]), config)
+    for k, point, candidates in zip(picked.tolist(), xy.tolist(), found, strict=True):
         if candidates:
             vias[len(trace)] = candidates
-            trace.append((float(t.x[i, k]), float(t.y[i, k])))
-            trace_steps.append(int(k))
+            trace.append(tuple(point))
+            trace_steps.append(k)
     if not any(k >= plan.depart_step for k in trace_steps):
         raise RouteError(f"no SUMO lane within {config.search_radius_m} m of its trace in its heading")
     # Candidates come from lanes (not edge centre lines, which lie metres from the outer lanes of a wide
@@ -182,20 +209,17 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, con
                       and indices[j] is not None), None)
     if at_depart is None:
         raise RouteError("map matching lost the vehicle at its departure")
-    first = matched[indices[at_depart]]
     edges = _connected_run(net, _dedupe(matched[indices[at_depart]:]), config.fill_gaps_m)
     visited = len(_dedupe(matched[indices[at_depart]:]))
     logged = len(edges)
     edges = extend(edges, config.extend_m)
-    s = plan.depart_step
-    length, heading = float(t.length[i, s]), float(t.heading[i, s])
-    front = (t.x[i, s] + 0.5 * length * math.cos(heading), t.y[i, s] + 0.5 * length * math.sin(heading))
-    lane, pos = _depart_lane(first, front)
+    s, start, lane, pos = _departure(t, i, steps[steps >= plan.depart_step], edges[:logged])
+    edges, logged, visited = edges[start:], logged - start, visited - start
     speed = np.hypot(t.vx[i, steps], t.vy[i, steps])
     limit = min(e.getSpeed() for e in edges[:logged])
     factor = float(np.clip(1.05 * speed.max() / limit, 1.0, 2.0))
     # SUMO refuses a departure faster than the first lane allows for this vehicle.
-    depart_speed = min(float(np.hypot(t.vx[i, s], t.vy[i, s])), 0.999 * factor * first.getLanes()[lane].getSpeed())
+    depart_speed = min(float(np.hypot(t.vx[i, s], t.vy[i, s])), 0.999 * factor * edges[0].getLanes()[lane].getSpeed())
     return VehicleRoute(
         index=i, track_id=plan.track_id, sumo_id=f"veh{plan.track_id}", edges=tuple(e.getID() for e in edges),
         logged_edges=logged, visited_edges=visited, depart_step=s, depart_lane=lane, depart_pos=pos,
@@ -215,8 +239,13 @@ def _connected_run(net: sumolib.net.Net, edges: list, max_gap_m: float) -> list:
     return edges[:1]
 
 
-def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig) -> str:
-    """The .rou.xml text: one vType per vehicle (its logged size), vehicles sorted by departure."""
+def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin_step: int) -> str:
+    """The .rou.xml text: one vType per vehicle (its logged size), vehicles sorted by departure.
+
+    Vehicles present at the current step (``begin_step``) are inserted exactly where the log has them,
+    even close together (insertionChecks none); later ones use SUMO's checks and wait if SUMO's own
+    traffic, which no longer follows the log, occupies their place.
+    """
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
              'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">']
@@ -225,10 +254,10 @@ def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig) -> st
                      f'width="{r.width:.2f}" height="{r.height:.2f}" minGap="{config.min_gap_m:.2f}" '
                      f'sigma="{config.driver_sigma:.2f}" speedFactor="{r.speed_factor:.3f}" speedDev="0"/>')
     for r in sorted(routes, key=lambda r: (r.depart_step, r.sumo_id)):
-        # insertionChecks="none": logged vehicles start exactly where the log has them, even close together.
+        checks = ' insertionChecks="none"' if r.depart_step == begin_step else ""
         lines.append(f'    <vehicle id={quoteattr(r.sumo_id)} type="{r.sumo_id}_type" '
                      f'depart="{r.depart_step * dt:.2f}" departLane="{r.depart_lane}" departPos="{r.depart_pos:.2f}" '
-                     f'departSpeed="{r.depart_speed:.2f}" insertionChecks="none">')
+                     f'departSpeed="{r.depart_speed:.2f}"{checks}>')
         lines.append(f'        <route edges="{" ".join(r.edges)}"/>')
         lines.append('    </vehicle>')
     lines.append('</routes>')

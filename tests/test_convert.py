@@ -1,0 +1,189 @@
+"""`scorp convert` and the scenario bundle: SUMO runs the bundles, routes, fidelity, bad input, loader."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from converters.bundle_format import FILES, MANIFEST, folder_name
+from converters.convert import Configs, convert_all, convert_scenario
+from converters.errors import ConversionError
+from converters.womd import encode_scenario, read_scenario, write_tfrecord
+from converters.womd.types import ObjectType
+from scorp_sumo.bundle import BundleError, load_bundle
+from scorp_sumo.cli import main
+
+from conftest import BUNDLED_WOMD
+
+SYNTHETIC = ("four_way", "highway_merge", "t_junction")
+
+
+@pytest.fixture(scope="module")
+def converted(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """Every bundled synthetic scenario (and the real record when present), converted once."""
+    out = tmp_path_factory.mktemp("bundles")
+    sources = [BUNDLED_WOMD / f"{name}.tfrecord" for name in SYNTHETIC]
+    real = Path(__file__).resolve().parents[1].parent / "shared" / "womd" / "motion_data_one_scenario.tfrecord"
+    if real.is_file():
+        sources.append(real)
+    outcomes = list(convert_all(sources, out, Configs(), workers=2))
+    assert [o.status for o in outcomes] == ["converted"] * len(sources), [o.message for o in outcomes]
+    return {Path(o.source).stem: out / o.folder for o in outcomes}
+
+
+def _report(folder: Path) -> dict:
+    return json.loads((folder / FILES["report"]).read_text())
+
+
+@pytest.mark.parametrize("name", [*SYNTHETIC, "motion_data_one_scenario"])
+def test_sumo_runs_bundle_and_inserts_vehicles(converted: dict[str, Path], name: str) -> None:
+    if name not in converted:
+        pytest.skip("real WOMD record absent")
+    check = _report(converted[name])["sumo_check"]
+    assert check["errors"] == [] and check["teleports"] == 0
+    assert check["planned_at_begin"] > 0
+    assert check["inserted_at_begin_pct"] >= 90.0
+
+
+@pytest.mark.parametrize("name", [*SYNTHETIC, "motion_data_one_scenario"])
+def test_routes_and_log_fidelity(converted: dict[str, Path], name: str) -> None:
+    if name not in converted:
+        pytest.skip("real WOMD record absent")
+    report = _report(converted[name])
+    agents = report["agents"]
+    assert agents["moving_vehicles"] > 0
+    assert agents["moving_routed_full_path_pct"] >= 85.0
+    # Every moving vehicle not routed along its full path is listed with a reason.
+    listed = {a["track_id"] for a in agents["not_routed"]} | {a["track_id"] for a in agents["routes_cut_short"]}
+    assert len(listed) >= agents["moving_vehicles"] - agents["moving_vehicles_routed_full_path"]
+    fidelity = report["log_fidelity"]
+    assert fidelity["offroad_pct_vs_road_edges"] < 1.0
+    assert fidelity["offroad_pct_vs_sumo_lanes"] is not None
+
+
+def test_lane_changer_gets_a_route(converted: dict[str, Path]) -> None:
+    bundle = load_bundle(converted["highway_merge"])
+    net_lanes = {}
+    for agent in bundle.agents:
+        if agent["disposition"] == "routed":
+            net_lanes[agent["track_id"]] = agent["route"]
+    assert len(net_lanes) == len(bundle.tracks.where("routed"))
+    # The merge's ramp vehicles and lane changers are all routed (the report would list them otherwise).
+    assert not _report(converted["highway_merge"])["agents"]["not_routed"]
+
+
+def test_bundle_loads_with_consistent_parts(converted: dict[str, Path]) -> None:
+    bundle = load_bundle(converted["four_way"])
+    s = read_scenario(BUNDLED_WOMD / "four_way.tfrecord")
+    assert bundle.scenario_id == s.scenario_id
+    np.testing.assert_array_equal(bundle.tracks.x, s.tracks.x)
+    assert bundle.tracks.is_sdc.sum() == 1 and bundle.tracks.is_sdc[s.sdc_track_index]
+    assert bundle.begin_time == pytest.approx(s.current_time_index * 0.1)
+    assert len(bundle.map.polylines("lane")) == len(s.lanes)
+    assert len(bundle.map.polylines("road_edge")) == len(s.road_edges)
+    # The signal table drives SUMO traffic lights: one state string per step and tls, right length.
+    assert bundle.signals.tls_states.shape == (s.num_steps, len(bundle.signals.tls_ids)) and bundle.signals.tls_ids
+    assert len({len(x) for x in bundle.signals.tls_states[:, 0]}) == 1
+    assert set("".join(bundle.signals.tls_states[:, 0])) & set("rR") and set("".join(
+        bundle.signals.tls_states[:, 0])) & set("gG")
+    routed = [a for a in bundle.agents if a["disposition"] == "routed"]
+    assert all(bundle.tracks.sumo_id[a["index"]] == a["sumo_id"] for a in routed)
+    assert 'insertionChecks="none"' in bundle.routes.read_text()
+    assert bundle.sumocfg.is_file()
+
+
+def test_rerun_skips_and_force_rebuilds(tmp_path: Path) -> None:
+    src = BUNDLED_WOMD / "t_junction.tfrecord"
+    first = list(convert_all([src], tmp_path, Configs()))
+    assert [o.status for o in first] == ["converted"]
+    stamp = (tmp_path / first[0].folder / MANIFEST).stat().st_mtime_ns
+    assert [o.status for o in convert_all([src], tmp_path, Configs())] == ["skipped"]
+    assert [o.status for o in convert_all([src], tmp_path, Configs(), force=True)] == ["converted"]
+    assert (tmp_path / first[0].folder / MANIFEST).stat().st_mtime_ns != stamp
+    assert [p.name for p in tmp_path.iterdir()] == [first[0].folder]  # no temporary leftovers
+
+
+# --- bad input ----------------------------------------------------------------------------------
+
+def _pedestrians_only(scenario):
+    t = scenario.tracks
+    kinds = np.full_like(t.object_type, ObjectType.PEDESTRIAN)
+    return dataclasses.replace(scenario, scenario_id="peds", tracks=dataclasses.replace(t, object_type=kinds),
+                               sdc_track_index=-1, tracks_to_predict=())
+
+
+def test_bad_scenarios_fail_alone_and_leave_nothing(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    good = read_scenario(BUNDLED_WOMD / "t_junction.tfrecord")
+    crafted = dataclasses.replace(good, scenario_id="../x")
+    degenerate = dataclasses.replace(
+        good, scenario_id="degenerate",
+        lanes={k: dataclasses.replace(v, polyline=v.polyline[:1]) for k, v in good.lanes.items()})
+    src = tmp_path / "mixed.tfrecord"
+    write_tfrecord(src, [encode_scenario(s) for s in (_pedestrians_only(good), crafted, degenerate, good)])
+    out = tmp_path / "out"
+    assert main(["convert", str(src), "--out", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "scenario peds: no vehicle tracks" in err
+    assert "scenario degenerate: no usable lanes" in err
+    # The crafted id stays inside --out; the good scenario converts beside it.
+    assert sorted(p.name for p in out.iterdir()) == sorted([folder_name("../x", ""), folder_name(good.scenario_id,
+                                                                                                 "")])
+    assert not (tmp_path / "x").exists()
+    assert all((p / MANIFEST).is_file() for p in out.iterdir())
+
+
+def test_failure_mid_way_leaves_no_half_bundle(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import converters.convert as convert
+
+    def broken_check(*_args, **_kwargs):
+        raise ConversionError("scenario x: SUMO run of the bundle failed: injected")
+
+    monkeypatch.setattr(convert, "run_scenario", broken_check)
+    good = read_scenario(BUNDLED_WOMD / "t_junction.tfrecord")
+    with pytest.raises(ConversionError, match="injected"):
+        convert_scenario(good, tmp_path, Configs())
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root can write into read-only folders")
+def test_unwritable_output_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "ro"
+    out.mkdir()
+    out.chmod(0o500)
+    try:
+        assert main(["convert", str(BUNDLED_WOMD / "t_junction.tfrecord"), "--out", str(out)]) == 1
+        assert "cannot write the bundle there" in capsys.readouterr().err
+    finally:
+        out.chmod(0o700)
+
+
+@pytest.mark.parametrize("where", ["file", "file/below"])
+def test_output_path_that_cannot_be_a_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str], where: str) -> None:
+    (tmp_path / "file").write_text("not a folder")
+    out = tmp_path / where
+    assert main(["convert", str(BUNDLED_WOMD / "t_junction.tfrecord"), "--out", str(out)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and str(tmp_path / "file") in err[0]
+    assert (tmp_path / "file").read_text() == "not a folder"
+
+
+def test_loader_refuses_broken_bundles(converted: dict[str, Path], tmp_path: Path) -> None:
+    copy = tmp_path / "b"
+    shutil.copytree(converted["t_junction"], copy)
+    manifest = json.loads((copy / MANIFEST).read_text())
+    (copy / MANIFEST).write_text(json.dumps({**manifest, "version": 999}))
+    with pytest.raises(BundleError, match="format version 999"):
+        load_bundle(copy)
+    (copy / MANIFEST).write_text(json.dumps(manifest))
+    (copy / FILES["tracks"]).write_bytes(b"garbage")
+    with pytest.raises(BundleError, match=r"tracks\.npz: not a readable \.npz file"):
+        load_bundle(copy)
+    (copy / FILES["tracks"]).unlink()
+    with pytest.raises(BundleError, match=r"tracks\.npz: missing"):
+        load_bundle(copy)
