@@ -154,7 +154,9 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
         by_index = {r.index: r for r in routes}
         dispositions = [("replay" if p.index in reasons else p.disposition) for p in plans]
         roles = [p.roles for p in plans]
-        begin = scenario.current_time_index * DT
+        # A vehicle inserted by the step that starts at t stands at its departure place at t + dt: departures
+        # and the start are one step early, so that SUMO time k * dt holds the log's step k.
+        begin = (scenario.current_time_index - 1) * DT
         end = (scenario.num_steps - 1) * DT
         (tmp / FILES["routes"]).write_text(routes_xml(routes, DT, configs.routes, scenario.current_time_index))
         (tmp / FILES["sumocfg"]).write_text(
@@ -185,7 +187,7 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
             "format": FORMAT_NAME, "version": FORMAT_VERSION, "scenario_id": sid,
             "source": {"file": source, "record": record},
             "dt": DT, "num_steps": scenario.num_steps, "current_time_index": scenario.current_time_index,
-            "begin_time": begin, "end_time": end, "net_offset": [0.0, 0.0], "files": FILES,
+            "sumo_begin_time": begin, "end_time": end, "net_offset": [0.0, 0.0], "files": FILES,
             "agents": agents,
             "signals": {"womd_lane_to_tls_links": {str(k): [v[0], list(v[1])]
                                                    for k, v in network.signal_links.items()}},
@@ -205,6 +207,7 @@ def _agent_entry(plan: AgentPlan, disposition: str, reason: str, route: VehicleR
              "depart_step": plan.depart_step, "moving": plan.moving}
     if route is not None:
         entry.update(sumo_id=route.sumo_id, route=list(route.edges), logged_edges=route.logged_edges,
+                     depart_step=route.depart_step,
                      depart_lane=route.depart_lane, depart_pos=round(route.depart_pos, 3),
                      depart_speed=round(route.depart_speed, 3))
     return entry

@@ -242,7 +242,9 @@ def _connected_run(net: sumolib.net.Net, edges: list, max_gap_m: float) -> list:
 def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin_step: int) -> str:
     """The .rou.xml text: one vType per vehicle (its logged size), vehicles sorted by departure.
 
-    Vehicles present at the current step (``begin_step``) are inserted exactly where the log has them,
+    Departures are written one step early (see `converters.convert`): at SUMO time k * dt a vehicle
+    stands where the log has it at step k. Vehicles present at the current step (``begin_step``) are
+    inserted exactly where the log has them,
     even close together (insertionChecks none); later ones use SUMO's checks and wait if SUMO's own
     traffic, which no longer follows the log, occupies their place.
     """
@@ -256,7 +258,7 @@ def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin
     for r in sorted(routes, key=lambda r: (r.depart_step, r.sumo_id)):
         checks = ' insertionChecks="none"' if r.depart_step == begin_step else ""
         lines.append(f'    <vehicle id={quoteattr(r.sumo_id)} type="{r.sumo_id}_type" '
-                     f'depart="{r.depart_step * dt:.2f}" departLane="{r.depart_lane}" departPos="{r.depart_pos:.2f}" '
+                     f'depart="{(r.depart_step - 1) * dt:.2f}" departLane="{r.depart_lane}" departPos="{r.depart_pos:.2f}" '
                      f'departSpeed="{r.depart_speed:.2f}"{checks}>')
         lines.append(f'        <route edges="{" ".join(r.edges)}"/>')
         lines.append('    </vehicle>')

@@ -101,8 +101,13 @@ class Bundle:
 
     @property
     def begin_time(self) -> float:
-        """SUMO time of the current step (SUMO time t is log step t / dt)."""
+        """SUMO time of the current step: SUMO time t holds log step t / dt."""
         return self.current_time_index * self.dt
+
+    @property
+    def sumo_begin_time(self) -> float:
+        """Where the .sumocfg starts: one step before the current step (see converters.convert)."""
+        return (self.current_time_index - 1) * self.dt
 
 
 def _npz(path: Path, fields: tuple[str, ...]) -> dict[str, np.ndarray]:

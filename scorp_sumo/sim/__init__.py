@@ -1,0 +1,1 @@
+"""libsumo co-simulation: planner-controlled CAVs among SUMO-driven traffic, branching, worker pools."""

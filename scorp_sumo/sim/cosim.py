@@ -1,0 +1,468 @@
+"""One libsumo co-simulation: SUMO drives the background, the planner's CAVs follow planned states.
+
+libsumo runs ONE simulation per process (a second `start` silently discards the first), so a
+`CoSim` owns the process's simulation; parallel work goes through `scorp_sumo.sim.workers`.
+
+Time: SUMO time t holds log step round(t / dt). Every step, in order: CAVs are placed at their
+planned pose for the end of the step (moveToXY, exact position, route-edge hint, SUMO's own speed
+and lane-change logic off), logged signal states are applied while the log lasts, SUMO steps, and
+the new state is read back with plain getters.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import libsumo
+import numpy as np
+import sumolib
+import torch
+
+from scorp_sumo.bundle import Bundle, load_bundle
+from scorp_sumo.dynamics import rollout
+from scorp_sumo.roadmap import RoadMap
+from scorp_sumo.scene import AGENT_TYPES, AgentArrays
+from scorp_sumo.sim.poses import from_sumo, heading_to_sumo_angle
+
+_VCLASS_KIND = {"pedestrian": 1, "bicycle": 2}
+_WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")
+CAV_SELECTIONS = ("roles", "sdc", "radius", "all")
+
+
+class SimulationError(RuntimeError):
+    """SUMO failed mid-episode; the message is one line naming the scenario and the SUMO error."""
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """How a co-simulation runs; every field is a CLI option of the commands that simulate."""
+
+    step_length: float = field(default=0.1, metadata={"help": "simulation step (s); the planner's dt"})
+    seed: int = field(default=42, metadata={"help": "SUMO random seed (reset(seed=...) overrides it)"})
+    cav_selection: str = field(default="roles", metadata={
+        "help": "which vehicles the planner controls: roles (SDC, tracks_to_predict, objects_of_interest), "
+                "sdc, radius (all within --cav-radius-m of the SDC or scene centre), all"})
+    cav_radius_m: float = field(default=40.0, metadata={"help": "radius for --cav-selection radius"})
+    max_cavs: int = field(default=32, metadata={"help": "at most this many CAVs (the planner's N_a)"})
+    area_radius_m: float = field(default=120.0, metadata={
+        "help": "background agents within this distance of any CAV are part of the reported state"})
+    start_time: float = field(default=20.0, metadata={
+        "help": "plain SUMO scenarios: simulation time (s) at which CAVs are chosen and the episode starts"})
+    episode_seconds: float = field(default=8.0, metadata={"help": "closed-loop episode length (s)"})
+    match_threshold_m: float = field(default=100.0, metadata={
+        "help": "moveToXY: a CAV farther than this from every lane leaves the network (and is lost)"})
+    log_dir: str = field(default="", metadata={"help": "folder for SUMO's message logs (default: a temp folder)"})
+
+    def __post_init__(self) -> None:
+        if self.step_length <= 0 or self.episode_seconds <= 0:
+            raise ValueError("SimConfig: step_length and episode_seconds must be > 0")
+        if self.cav_selection not in CAV_SELECTIONS:
+            raise ValueError(f"SimConfig.cav_selection must be one of {CAV_SELECTIONS}, got {self.cav_selection!r}")
+        if self.max_cavs < 1 or self.cav_radius_m <= 0 or self.area_radius_m <= 0 or self.start_time < 0:
+            raise ValueError("SimConfig: max_cavs >= 1, cav_radius_m and area_radius_m > 0, start_time >= 0")
+
+    @property
+    def episode_steps(self) -> int:
+        return round(self.episode_seconds / self.step_length)
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """All agents in the area at one step. Rows: CAVs first (fixed order, `cav_ids`), then the others.
+
+    Positions are box centres in SUMO coordinates, heading in radians CCW from +x. A CAV that has
+    left the simulation keeps its row with valid False.
+    """
+
+    time: float
+    ids: tuple[str, ...]
+    agents: AgentArrays  # (N,) arrays; agents.controlled marks the CAV rows
+    source: np.ndarray  # (N,) int8: 0 CAV, 1 SUMO background vehicle, 2 replayed from the log
+    tls_states: dict[str, str]  # traffic light id → SUMO state string
+
+    @property
+    def num_cavs(self) -> int:
+        return int(self.agents.controlled.sum())
+
+    def boxes(self) -> np.ndarray:
+        """(N, 5) x, y, heading, length, width."""
+        a = self.agents
+        return np.stack([a.x, a.y, a.heading, a.length, a.width], axis=-1)
+
+
+@dataclass(frozen=True)
+class BranchResult:
+    """What G candidate chunks did over the horizon H, the background reacting to each.
+
+    cav: (G, H, A, 4) x, y, heading, speed of the CAVs; cav_valid (G, H, A). Everyone else, padded to
+    the largest count: others (G, H, B, 5) boxes x, y, heading, length, width; others_kind (G, H, B);
+    others_valid (G, H, B). cav_size (A, 2): length, width.
+    """
+
+    cav: np.ndarray
+    cav_valid: np.ndarray
+    cav_size: np.ndarray
+    others: np.ndarray
+    others_kind: np.ndarray
+    others_valid: np.ndarray
+
+
+class ScenarioSource:
+    """Where an episode comes from: a converted bundle (logs, roles, signals) or a plain .sumocfg."""
+
+    def __init__(self, sumocfg: Path, net: Path, bundle: Bundle | None = None) -> None:
+        self.sumocfg, self.net, self.bundle = Path(sumocfg), Path(net), bundle
+        self.name = bundle.scenario_id if bundle else self.sumocfg.stem
+
+    @classmethod
+    def from_bundle(cls, path: str | Path | Bundle) -> ScenarioSource:
+        bundle = path if isinstance(path, Bundle) else load_bundle(path)
+        return cls(bundle.sumocfg, bundle.net, bundle)
+
+    @classmethod
+    def from_sumocfg(cls, path: str | Path) -> ScenarioSource:
+        """A user's own SUMO scenario; the net is read from the .sumocfg."""
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no such .sumocfg")
+        nets = list(sumolib.xml.parse(str(path), "net-file"))
+        if not nets:
+            raise ValueError(f"{path}: the .sumocfg names no net-file")
+        return cls(path, path.parent / nets[0].value)
+
+    @classmethod
+    def open(cls, path: str | Path) -> ScenarioSource:
+        """A bundle folder or a .sumocfg file."""
+        path = Path(path)
+        return cls.from_sumocfg(path) if path.suffix == ".sumocfg" else cls.from_bundle(path)
+
+
+class CoSim:
+    """The closed loop over one scenario. Call `reset` before anything else; `close` when done."""
+
+    def __init__(self, source: ScenarioSource, config: SimConfig = SimConfig()) -> None:
+        self.source, self.config = source, config
+        self.roadmap = RoadMap.from_net(source.net)
+        self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
+        self._log_dir.mkdir(parents=True, exist_ok=True)
+        self._state_file = str(self._log_dir / f"branch-{os.getpid()}.xml")
+        self._sizes: dict[str, tuple[float, float, int]] = {}
+        self._running = False
+        self.cav_ids: tuple[str, ...] = ()
+        self._cav_lost: set[str] = set()
+        self.reference: tuple[np.ndarray, np.ndarray] | None = None
+
+    # --- lifecycle ------------------------------------------------------------------------------
+
+    @property
+    def log_file(self) -> Path:
+        return self._log_dir / "sumo-messages.log"
+
+    def reset(self, seed: int | None = None) -> Snapshot:
+        """(Re)start SUMO at the episode start, choose the CAVs, hand them to the planner."""
+        self.close()
+        seed = self.config.seed if seed is None else seed
+        cmd = ["sumo", "-c", str(self.source.sumocfg), "--seed", str(seed),
+               "--step-length", f"{self.config.step_length}", "--time-to-teleport", "-1",
+               "--collision.action", "warn", "--collision.check-junctions", "true",
+               "--collision.mingap-factor", "0", "--save-state.precision", "6",
+               "--message-log", str(self.log_file), "--error-log", str(self._log_dir / "sumo-errors.log"),
+               "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"]
+        try:
+            libsumo.start(cmd)
+        except libsumo.TraCIException as err:
+            raise SimulationError(f"{self.source.name}: SUMO could not start ({err}); see {self.log_file}") from None
+        self._running = True
+        self._sizes.clear()
+        self._cav_lost = set()
+        bundle = self.source.bundle
+        start = bundle.begin_time if bundle else self.config.start_time
+        while libsumo.simulation.getTime() < start - 1e-6:
+            self._guard(libsumo.simulationStep)
+        self._apply_log()
+        self.cav_ids = self._choose_cavs()
+        if not self.cav_ids:
+            raise SimulationError(f"{self.source.name}: no vehicle to control at t={libsumo.simulation.getTime():.1f}")
+        self._own_cavs()
+        self.reference = self._log_reference() if bundle else self._sumo_reference()
+        return self.snapshot()
+
+    def close(self) -> None:
+        if self._running:
+            libsumo.close()
+            self._running = False
+
+    def __enter__(self) -> CoSim:
+        return self
+
+    def __exit__(self, *_exc) -> None:
+        self.close()
+
+    # --- reading the state ----------------------------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        return libsumo.simulation.getTime()
+
+    @property
+    def step_index(self) -> int:
+        """The log step the simulation is at (bundles), or steps since time 0."""
+        return round(self.time / self.config.step_length)
+
+    def _size(self, vid: str) -> tuple[float, float, int]:
+        if vid not in self._sizes:
+            vclass = libsumo.vehicle.getVehicleClass(vid)
+            self._sizes[vid] = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid),
+                                _VCLASS_KIND.get(vclass, 0))
+        return self._sizes[vid]
+
+    def snapshot(self) -> Snapshot:
+        """Every agent in the area: CAVs, SUMO vehicles near them, and the log's replayed agents."""
+        order = libsumo.vehicle.getIDList()
+        vids = set(order)
+        rows: list[tuple] = []
+        for vid in self.cav_ids:
+            if vid in vids and vid not in self._cav_lost:
+                rows.append((vid, *self._vehicle_pose(vid), True, 0))
+            else:
+                length, width, kind = self._sizes.get(vid, (4.5, 1.9, 0))
+                rows.append((vid, 0.0, 0.0, 0.0, 0.0, length, width, kind, False, 0))
+        cav_xy = np.array([(r[1], r[2]) for r in rows if r[8]]).reshape(-1, 2)
+        cavs = set(self.cav_ids)
+        others = [v for v in order if v not in cavs]
+        for vid in others:
+            x, y, h, v, length, width, kind = self._vehicle_pose(vid)
+            if _near(x, y, cav_xy, self.config.area_radius_m):
+                rows.append((vid, x, y, h, v, length, width, kind, True, 1))
+        rows += [r for r in self._replay_rows() if _near(r[1], r[2], cav_xy, self.config.area_radius_m)]
+        cols = list(zip(*rows, strict=True))
+        n_cav = len(self.cav_ids)
+        agents = AgentArrays(
+            x=np.array(cols[1], np.float64), y=np.array(cols[2], np.float64), heading=np.array(cols[3], np.float64),
+            speed=np.array(cols[4], np.float64), length=np.array(cols[5], np.float64),
+            width=np.array(cols[6], np.float64), kind=np.array(cols[7], np.int64),
+            controlled=np.arange(len(rows)) < n_cav, valid=np.array(cols[8], bool))
+        tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
+        return Snapshot(self.time, tuple(cols[0]), agents, np.array(cols[9], np.int8), tls)
+
+    def _vehicle_pose(self, vid: str) -> tuple[float, float, float, float, float, float, int]:
+        length, width, kind = self._size(vid)
+        fx, fy = libsumo.vehicle.getPosition(vid)
+        x, y, h = from_sumo(fx, fy, libsumo.vehicle.getAngle(vid), length)
+        return float(x), float(y), float(h), libsumo.vehicle.getSpeed(vid), length, width, kind
+
+    def _replay_rows(self) -> list[tuple]:
+        """Agents the log replays (pedestrians, cyclists, parked and unroutable vehicles) at this step."""
+        bundle = self.source.bundle
+        k = self.step_index
+        if bundle is None or not 0 <= k < bundle.num_steps:
+            return []
+        t = bundle.tracks
+        idx = np.concatenate([t.where("replay"), t.where("parked")])
+        idx = idx[t.valid[idx, k]]
+        return [(f"log{int(t.ids[i])}", float(t.x[i, k]), float(t.y[i, k]), float(t.heading[i, k]),
+                 float(math.hypot(t.vx[i, k], t.vy[i, k])), float(t.length[i, k]), float(t.width[i, k]),
+                 _WOMD_KIND.get(int(t.object_type[i]), len(AGENT_TYPES) - 1), True, 2) for i in idx]
+
+    # --- CAVs -----------------------------------------------------------------------------------
+
+    def _choose_cavs(self) -> tuple[str, ...]:
+        present = libsumo.vehicle.getIDList()
+        cfg, bundle = self.config, self.source.bundle
+        if bundle is not None:
+            ids = bundle.tracks.sumo_id
+            role_rank = {}
+            for i in np.flatnonzero(ids != ""):
+                t = bundle.tracks
+                rank = 0 if t.is_sdc[i] else 1 if t.to_predict[i] else 2 if t.of_interest[i] else 3
+                role_rank[str(ids[i])] = rank
+            sdc = [v for v, r in role_rank.items() if r == 0 and v in present]
+            if cfg.cav_selection == "sdc":
+                chosen = sdc
+            elif cfg.cav_selection == "roles":
+                chosen = sorted((v for v in present if role_rank.get(v, 3) < 3), key=lambda v: (role_rank[v], v))
+            else:
+                chosen = self._by_distance(present, sdc[0] if sdc else None)
+        else:
+            chosen = self._by_distance(present, None)
+        return tuple(chosen[: cfg.max_cavs])
+
+    def _by_distance(self, present: tuple[str, ...], centre_vid: str | None) -> list[str]:
+        """'all' or 'radius' selection: vehicles ordered by distance to the SDC (or the scene centre)."""
+        if not present:
+            return []
+        xy = np.array([libsumo.vehicle.getPosition(v) for v in present])
+        centre = np.array(libsumo.vehicle.getPosition(centre_vid)) if centre_vid else xy.mean(axis=0)
+        d = np.linalg.norm(xy - centre, axis=1)
+        order = [present[i] for i in np.argsort(d, kind="stable")]
+        if self.config.cav_selection == "radius":
+            order = [v for v, dist in zip(order, np.sort(d), strict=True) if dist <= self.config.cav_radius_m]
+        return order
+
+    def _own_cavs(self) -> None:
+        """SUMO's own speed and lane-change logic off for the CAVs (also after every loadState)."""
+        for vid in self.cav_ids:
+            if vid not in self._cav_lost:
+                libsumo.vehicle.setSpeedMode(vid, 0)
+                libsumo.vehicle.setLaneChangeMode(vid, 0)
+                self._size(vid)
+
+    def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
+        """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
+        snap = self.snapshot()
+        a, n = snap.agents, len(self.cav_ids)
+        return np.stack([a.x[:n], a.y[:n], a.heading[:n], a.speed[:n]], axis=1), a.valid[:n].copy()
+
+    # --- stepping -------------------------------------------------------------------------------
+
+    def step(self, cav_states: np.ndarray | None = None) -> None:
+        """One step: place each valid CAV at its pose for the end of the step, (A, 4), then step SUMO."""
+        if cav_states is not None:
+            present = set(libsumo.vehicle.getIDList())
+            length = [self._sizes[v][0] for v in self.cav_ids]
+            for a, vid in enumerate(self.cav_ids):
+                if vid in self._cav_lost or vid not in present:
+                    continue
+                x, y, h, v = (float(c) for c in cav_states[a])
+                fx, fy = x + 0.5 * length[a] * math.cos(h), y + 0.5 * length[a] * math.sin(h)
+                route = libsumo.vehicle.getRoute(vid)
+                # The route edge as a hint keeps junction mapping from rewriting the route.
+                hint = route[min(libsumo.vehicle.getRouteIndex(vid), len(route) - 1)] if route else ""
+                libsumo.vehicle.moveToXY(vid, hint, -1, fx, fy, float(heading_to_sumo_angle(h)), 2,
+                                         self.config.match_threshold_m)
+                libsumo.vehicle.setSpeed(vid, max(v, 0.0))
+        self._guard(libsumo.simulationStep)
+        self._apply_log()
+        present = set(libsumo.vehicle.getIDList())
+        self._cav_lost |= {v for v in self.cav_ids if v not in present}
+
+    def execute(self, cav_states: np.ndarray) -> list[Snapshot]:
+        """Follow planned CAV states (A, T, 4) for T steps; the snapshot after each step."""
+        out = []
+        for t in range(cav_states.shape[1]):
+            self.step(cav_states[:, t])
+            out.append(self.snapshot())
+        return out
+
+    def plan_from_controls(self, controls: np.ndarray) -> np.ndarray:
+        """CAV controls (A, T, 2) (acceleration, yaw rate) → planned states (A, T, 4) via the dynamics."""
+        state, _ = self.cav_states()
+        with torch.no_grad():
+            states = rollout(torch.from_numpy(state), torch.from_numpy(np.asarray(controls, np.float64)),
+                             self.config.step_length)
+        return states.numpy()
+
+    def _apply_log(self) -> None:
+        """Logged signal states while the log lasts; SUMO's own programs after it."""
+        bundle = self.source.bundle
+        if bundle is None or not bundle.signals.tls_ids:
+            return
+        k = self.step_index
+        if k < bundle.num_steps:
+            for j, tls in enumerate(bundle.signals.tls_ids):
+                state = str(bundle.signals.tls_states[k, j])
+                if state:
+                    libsumo.trafficlight.setRedYellowGreenState(tls, state)
+        elif k == bundle.num_steps:
+            for tls in bundle.signals.tls_ids:
+                libsumo.trafficlight.setProgram(tls, "0")
+
+    def _guard(self, fn):
+        try:
+            return fn()
+        except libsumo.TraCIException as err:
+            raise SimulationError(f"{self.source.name}: SUMO error at t={self.time:.1f}: {err}") from None
+
+    # --- branching ------------------------------------------------------------------------------
+
+    def branch(self, candidates: np.ndarray) -> BranchResult:
+        """Run each of G candidate CAV plans (G, A, H, 4) for H steps from here, then come back exactly.
+
+        Background vehicles react to each candidate. speed/lane-change modes are not part of SUMO's saved
+        state, so they are re-applied after every load.
+        """
+        g_count, a_count, horizon, _ = candidates.shape
+        if a_count != len(self.cav_ids):
+            raise ValueError(f"branch: candidates plan {a_count} CAVs, the episode has {len(self.cav_ids)}")
+        lost = set(self._cav_lost)
+        self._guard(lambda: libsumo.simulation.saveState(self._state_file))
+        rows: list[list[Snapshot]] = []
+        try:
+            for g in range(g_count):
+                # Every candidate starts from the loaded state (saved with 6 decimals), the first one
+                # too, so that the same candidate gives bit-identical rollouts whatever its index.
+                self._load(lost)
+                rows.append(self.execute(candidates[g]))
+        finally:
+            self._load(lost)
+        return _stack_branches(rows, a_count)
+
+    def _load(self, lost: set[str]) -> None:
+        self._guard(lambda: libsumo.simulation.loadState(self._state_file))
+        self._cav_lost = set(lost)
+        self._own_cavs()
+        self._apply_log()
+
+    # --- references for ADE ---------------------------------------------------------------------
+
+    def _log_reference(self) -> tuple[np.ndarray, np.ndarray]:
+        """The log's CAV poses for the episode: (A, T, 3) and validity (A, T)."""
+        bundle = self.source.bundle
+        t, k0, steps = bundle.tracks, self.step_index, self.config.episode_steps
+        out, valid = np.zeros((len(self.cav_ids), steps, 3)), np.zeros((len(self.cav_ids), steps), bool)
+        for a, vid in enumerate(self.cav_ids):
+            i = int(np.flatnonzero(t.sumo_id == vid)[0])
+            ks = np.arange(k0 + 1, k0 + 1 + steps)
+            inside = ks < bundle.num_steps
+            kk = ks[inside]
+            out[a, inside] = np.stack([t.x[i, kk], t.y[i, kk], t.heading[i, kk]], axis=-1)
+            valid[a, inside] = t.valid[i, kk]
+        return out, valid
+
+    def _sumo_reference(self) -> tuple[np.ndarray, np.ndarray]:
+        """SUMO's own continuation of the start state (no CAV control), then back to the start."""
+        steps = self.config.episode_steps
+        self._guard(lambda: libsumo.simulation.saveState(self._state_file))
+        out, valid = np.zeros((len(self.cav_ids), steps, 3)), np.zeros((len(self.cav_ids), steps), bool)
+        for vid in self.cav_ids:  # SUMO drives them in the reference
+            libsumo.vehicle.setSpeedMode(vid, 31)
+            libsumo.vehicle.setLaneChangeMode(vid, 1621)
+        for k in range(steps):
+            self._guard(libsumo.simulationStep)
+            present = set(libsumo.vehicle.getIDList())
+            for a, vid in enumerate(self.cav_ids):
+                if vid in present:
+                    out[a, k] = self._vehicle_pose(vid)[:3]
+                    valid[a, k] = True
+        self._load(set())
+        return out, valid
+
+
+def _near(x: float, y: float, anchors: np.ndarray, radius: float) -> bool:
+    return bool(anchors.size) and bool(np.min(np.hypot(anchors[:, 0] - x, anchors[:, 1] - y)) <= radius)
+
+
+def _stack_branches(rows: list[list[Snapshot]], a_count: int) -> BranchResult:
+    g_count, horizon = len(rows), len(rows[0])
+    b_max = max((len(s.ids) - a_count for r in rows for s in r), default=0)
+    cav = np.zeros((g_count, horizon, a_count, 4))
+    cav_valid = np.zeros((g_count, horizon, a_count), bool)
+    others = np.zeros((g_count, horizon, b_max, 5))
+    kind = np.zeros((g_count, horizon, b_max), np.int64)
+    others_valid = np.zeros((g_count, horizon, b_max), bool)
+    size = np.zeros((a_count, 2))
+    for g, row in enumerate(rows):
+        for h, snap in enumerate(row):
+            a = snap.agents
+            cav[g, h] = np.stack([a.x[:a_count], a.y[:a_count], a.heading[:a_count], a.speed[:a_count]], axis=1)
+            cav_valid[g, h] = a.valid[:a_count]
+            size = np.stack([a.length[:a_count], a.width[:a_count]], axis=1)
+            n = len(snap.ids) - a_count
+            others[g, h, :n] = snap.boxes()[a_count:]
+            kind[g, h, :n] = a.kind[a_count:]
+            others_valid[g, h, :n] = a.valid[a_count:]
+    return BranchResult(cav, cav_valid, size, others, kind, others_valid)
