@@ -1,0 +1,195 @@
+<?xml version="1.0" encoding="UTF-8"?>
+
+<!-- generated on 2026-12-12T08:11:53.949502+00:00 by Eclipse SUMO netconvert 1.28.0
+<netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
+
+    <input>
+        <node-files value="intersection.nod.xml"/>
+        <edge-files value="intersection.edg.xml"/>
+    </input>
+
+    <output>
+        <output-file value="intersection.net.xml"/>
+    </output>
+
+    <processing>
+        <geometry.remove value="false"/>
+        <offset.disable-normalization value="true"/>
+    </processing>
+
+    <tls_building>
+        <tls.default-type value="static"/>
+    </tls_building>
+
+    <junctions>
+        <no-turnarounds value="true"/>
+        <junctions.join value="false"/>
+    </junctions>
+
+</netconvertConfiguration>
+-->
+
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+
+    <location netOffset="0.00,0.00" convBoundary="-180.00,-180.00,180.00,180.00" origBoundary="-180.00,-180.00,180.00,180.00" projParameter="!"/>
+
+    <edge id=":C_0" function="internal">
+        <lane id=":C_0_0" index="0" speed="6.51" length="9.03" shape="-4.80,10.40 -5.15,7.95 -6.20,6.20 -7.95,5.15 -10.40,4.80"/>
+    </edge>
+    <edge id=":C_1" function="internal">
+        <lane id=":C_1_0" index="0" speed="13.89" length="20.80" shape="-4.80,10.40 -4.80,-10.40"/>
+        <lane id=":C_1_1" index="1" speed="13.89" length="20.80" shape="-1.60,10.40 -1.60,-10.40"/>
+    </edge>
+    <edge id=":C_3" function="internal">
+        <lane id=":C_3_0" index="0" speed="9.26" length="5.01" shape="-1.60,10.40 -0.89,5.44"/>
+    </edge>
+    <edge id=":C_16" function="internal">
+        <lane id=":C_16_0" index="0" speed="9.26" length="14.34" shape="-0.89,5.44 -0.85,5.15 1.40,1.40 5.15,-0.85 10.40,-1.60"/>
+    </edge>
+    <edge id=":C_4" function="internal">
+        <lane id=":C_4_0" index="0" speed="6.51" length="9.03" shape="10.40,4.80 7.95,5.15 6.20,6.20 5.15,7.95 4.80,10.40"/>
+    </edge>
+    <edge id=":C_5" function="internal">
+        <lane id=":C_5_0" index="0" speed="13.89" length="20.80" shape="10.40,4.80 -10.40,4.80"/>
+        <lane id=":C_5_1" index="1" speed="13.89" length="20.80" shape="10.40,1.60 -10.40,1.60"/>
+    </edge>
+    <edge id=":C_7" function="internal">
+        <lane id=":C_7_0" index="0" speed="9.26" length="5.01" shape="10.40,1.60 5.44,0.89"/>
+    </edge>
+    <edge id=":C_17" function="internal">
+        <lane id=":C_17_0" index="0" speed="9.26" length="14.34" shape="5.44,0.89 5.15,0.85 1.40,-1.40 -0.85,-5.15 -1.60,-10.40"/>
+    </edge>
+    <edge id=":C_8" function="internal">
+        <lane id=":C_8_0" index="0" speed="6.51" length="9.03" shape="4.80,-10.40 5.15,-7.95 6.20,-6.20 7.95,-5.15 10.40,-4.80"/>
+    </edge>
+    <edge id=":C_9" function="internal">
+        <lane id=":C_9_0" index="0" speed="13.89" length="20.80" shape="4.80,-10.40 4.80,10.40"/>
+        <lane id=":C_9_1" index="1" speed="13.89" length="20.80" shape="1.60,-10.40 1.60,10.40"/>
+    </edge>
+    <edge id=":C_11" function="internal">
+        <lane id=":C_11_0" index="0" speed="9.26" length="5.01" shape="1.60,-10.40 0.89,-5.44"/>
+    </edge>
+    <edge id=":C_18" function="internal">
+        <lane id=":C_18_0" index="0" speed="9.26" length="14.34" shape="0.89,-5.44 0.85,-5.15 -1.40,-1.40 -5.15,0.85 -10.40,1.60"/>
+    </edge>
+    <edge id=":C_12" function="internal">
+        <lane id=":C_12_0" index="0" speed="6.51" length="9.03" shape="-10.40,-4.80 -7.95,-5.15 -6.20,-6.20 -5.15,-7.95 -4.80,-10.40"/>
+    </edge>
+    <edge id=":C_13" function="internal">
+        <lane id=":C_13_0" index="0" speed="13.89" length="20.80" shape="-10.40,-4.80 10.40,-4.80"/>
+        <lane id=":C_13_1" index="1" speed="13.89" length="20.80" shape="-10.40,-1.60 10.40,-1.60"/>
+    </edge>
+    <edge id=":C_15" function="internal">
+        <lane id=":C_15_0" index="0" speed="9.26" length="5.01" shape="-10.40,-1.60 -5.44,-0.89"/>
+    </edge>
+    <edge id=":C_19" function="internal">
+        <lane id=":C_19_0" index="0" speed="9.26" length="14.34" shape="-5.44,-0.89 -5.15,-0.85 -1.40,1.40 0.85,5.15 1.60,10.40"/>
+    </edge>
+
+    <edge id="C_E" from="C" to="E" priority="2">
+        <lane id="C_E_0" index="0" speed="13.89" length="169.60" shape="10.40,-4.80 180.00,-4.80"/>
+        <lane id="C_E_1" index="1" speed="13.89" length="169.60" shape="10.40,-1.60 180.00,-1.60"/>
+    </edge>
+    <edge id="C_N" from="C" to="N" priority="2">
+        <lane id="C_N_0" index="0" speed="13.89" length="169.60" shape="4.80,10.40 4.80,180.00"/>
+        <lane id="C_N_1" index="1" speed="13.89" length="169.60" shape="1.60,10.40 1.60,180.00"/>
+    </edge>
+    <edge id="C_S" from="C" to="S" priority="2">
+        <lane id="C_S_0" index="0" speed="13.89" length="169.60" shape="-4.80,-10.40 -4.80,-180.00"/>
+        <lane id="C_S_1" index="1" speed="13.89" length="169.60" shape="-1.60,-10.40 -1.60,-180.00"/>
+    </edge>
+    <edge id="C_W" from="C" to="W" priority="2">
+        <lane id="C_W_0" index="0" speed="13.89" length="169.60" shape="-10.40,4.80 -180.00,4.80"/>
+        <lane id="C_W_1" index="1" speed="13.89" length="169.60" shape="-10.40,1.60 -180.00,1.60"/>
+    </edge>
+    <edge id="E_C" from="E" to="C" priority="2">
+        <lane id="E_C_0" index="0" speed="13.89" length="169.60" shape="180.00,4.80 10.40,4.80"/>
+        <lane id="E_C_1" index="1" speed="13.89" length="169.60" shape="180.00,1.60 10.40,1.60"/>
+    </edge>
+    <edge id="N_C" from="N" to="C" priority="2">
+        <lane id="N_C_0" index="0" speed="13.89" length="169.60" shape="-4.80,180.00 -4.80,10.40"/>
+        <lane id="N_C_1" index="1" speed="13.89" length="169.60" shape="-1.60,180.00 -1.60,10.40"/>
+    </edge>
+    <edge id="S_C" from="S" to="C" priority="2">
+        <lane id="S_C_0" index="0" speed="13.89" length="169.60" shape="4.80,-180.00 4.80,-10.40"/>
+        <lane id="S_C_1" index="1" speed="13.89" length="169.60" shape="1.60,-180.00 1.60,-10.40"/>
+    </edge>
+    <edge id="W_C" from="W" to="C" priority="2">
+        <lane id="W_C_0" index="0" speed="13.89" length="169.60" shape="-180.00,-4.80 -10.40,-4.80"/>
+        <lane id="W_C_1" index="1" speed="13.89" length="169.60" shape="-180.00,-1.60 -10.40,-1.60"/>
+    </edge>
+
+    <tlLogic id="C" type="static" programID="0" offset="0">
+        <phase duration="42" state="GGGgrrrrGGGgrrrr"/>
+        <phase duration="3"  state="yyyyrrrryyyyrrrr"/>
+        <phase duration="42" state="rrrrGGGgrrrrGGGg"/>
+        <phase duration="3"  state="rrrryyyyrrrryyyy"/>
+    </tlLogic>
+
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="N_C_0 N_C_1 E_C_0 E_C_1 S_C_0 S_C_1 W_C_0 W_C_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_16_0 :C_4_0 :C_5_0 :C_5_1 :C_17_0 :C_8_0 :C_9_0 :C_9_1 :C_18_0 :C_12_0 :C_13_0 :C_13_1 :C_19_0" shape="-6.40,10.40 6.40,10.40 6.84,8.18 7.40,7.40 8.18,6.84 9.18,6.51 10.40,6.40 10.40,-6.40 8.18,-6.84 7.40,-7.40 6.84,-8.18 6.51,-9.18 6.40,-10.40 -6.40,-10.40 -6.84,-8.18 -7.40,-7.40 -8.18,-6.84 -9.18,-6.51 -10.40,-6.40 -10.40,6.40 -8.18,6.84 -7.40,7.40 -6.84,8.18 -6.51,9.18">
+        <request index="0"  response="0000000000000000" foes="0000000001100000" cont="0"/>
+        <request index="1"  response="1000000000000000" foes="1111100011100000" cont="0"/>
+        <request index="2"  response="1000000010000000" foes="1111100011100000" cont="0"/>
+        <request index="3"  response="1000011010000000" foes="1110011011100000" cont="1"/>
+        <request index="4"  response="0000011000000000" foes="0000011000000000" cont="0"/>
+        <request index="5"  response="0000111000001111" foes="1000111000001111" cont="0"/>
+        <request index="6"  response="0000111000001111" foes="1000111000001111" cont="0"/>
+        <request index="7"  response="0110111000001110" foes="0110111000001110" cont="1"/>
+        <request index="8"  response="0000000000000000" foes="0110000000000000" cont="0"/>
+        <request index="9"  response="0000000010000000" foes="1110000011111000" cont="0"/>
+        <request index="10" response="1000000010000000" foes="1110000011111000" cont="0"/>
+        <request index="11" response="1000000010000110" foes="1110000011100110" cont="1"/>
+        <request index="12" response="0000000000000110" foes="0000000000000110" cont="0"/>
+        <request index="13" response="0000111100001110" foes="0000111110001110" cont="0"/>
+        <request index="14" response="0000111100001110" foes="0000111110001110" cont="0"/>
+        <request index="15" response="0000111001101110" foes="0000111001101110" cont="1"/>
+    </junction>
+    <junction id="E" type="dead_end" x="180.00" y="0.00" incLanes="C_E_0 C_E_1" intLanes="" shape="180.00,0.00 180.00,-6.40 180.00,0.00"/>
+    <junction id="N" type="dead_end" x="0.00" y="180.00" incLanes="C_N_0 C_N_1" intLanes="" shape="0.00,180.00 6.40,180.00 0.00,180.00"/>
+    <junction id="S" type="dead_end" x="0.00" y="-180.00" incLanes="C_S_0 C_S_1" intLanes="" shape="0.00,-180.00 -6.40,-180.00 0.00,-180.00"/>
+    <junction id="W" type="dead_end" x="-180.00" y="0.00" incLanes="C_W_0 C_W_1" intLanes="" shape="-180.00,0.00 -180.00,6.40 -180.00,0.00"/>
+
+    <junction id=":C_16_0" type="internal" x="-0.89" y="5.44" incLanes=":C_3_0 S_C_0 S_C_1" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_13_1 :C_15_0"/>
+    <junction id=":C_17_0" type="internal" x="5.44" y="0.89" incLanes=":C_7_0 W_C_0 W_C_1" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0 :C_13_1"/>
+    <junction id=":C_18_0" type="internal" x="0.89" y="-5.44" incLanes=":C_11_0 N_C_0 N_C_1" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_13_1 :C_15_0"/>
+    <junction id=":C_19_0" type="internal" x="-5.44" y="-0.89" incLanes=":C_15_0 E_C_0 E_C_1" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0"/>
+
+    <connection from="E_C" to="C_N" fromLane="0" toLane="0" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="o"/>
+    <connection from="E_C" to="C_W" fromLane="0" toLane="0" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="o"/>
+    <connection from="E_C" to="C_W" fromLane="1" toLane="1" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="o"/>
+    <connection from="E_C" to="C_S" fromLane="1" toLane="1" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
+    <connection from="N_C" to="C_W" fromLane="0" toLane="0" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="O"/>
+    <connection from="N_C" to="C_S" fromLane="0" toLane="0" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="O"/>
+    <connection from="N_C" to="C_S" fromLane="1" toLane="1" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="O"/>
+    <connection from="N_C" to="C_E" fromLane="1" toLane="1" via=":C_3_0" tl="C" linkIndex="3" dir="l" state="o"/>
+    <connection from="S_C" to="C_E" fromLane="0" toLane="0" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="O"/>
+    <connection from="S_C" to="C_N" fromLane="0" toLane="0" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="O"/>
+    <connection from="S_C" to="C_N" fromLane="1" toLane="1" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="O"/>
+    <connection from="S_C" to="C_W" fromLane="1" toLane="1" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
+    <connection from="W_C" to="C_S" fromLane="0" toLane="0" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="o"/>
+    <connection from="W_C" to="C_E" fromLane="0" toLane="0" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="o"/>
+    <connection from="W_C" to="C_E" fromLane="1" toLane="1" via=":C_13_1" tl="C" linkIndex="14" dir="s" state="o"/>
+    <connection from="W_C" to="C_N" fromLane="1" toLane="1" via=":C_15_0" tl="C" linkIndex="15" dir="l" state="o"/>
+
+    <connection from=":C_0" to="C_W" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_1" to="C_S" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_1" to="C_S" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_3" to="C_E" fromLane="0" toLane="1" via=":C_16_0" dir="l" state="m"/>
+    <connection from=":C_16" to="C_E" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_4" to="C_N" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_5" to="C_W" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_5" to="C_W" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_7" to="C_S" fromLane="0" toLane="1" via=":C_17_0" dir="l" state="m"/>
+    <connection from=":C_17" to="C_S" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_8" to="C_E" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_9" to="C_N" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_9" to="C_N" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_11" to="C_W" fromLane="0" toLane="1" via=":C_18_0" dir="l" state="m"/>
+    <connection from=":C_18" to="C_W" fromLane="0" toLane="1" dir="l" state="M"/>
+    <connection from=":C_12" to="C_S" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":C_13" to="C_E" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":C_13" to="C_E" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":C_15" to="C_N" fromLane="0" toLane="1" via=":C_19_0" dir="l" state="m"/>
+    <connection from=":C_19" to="C_N" fromLane="0" toLane="1" dir="l" state="M"/>
+
+</net>
