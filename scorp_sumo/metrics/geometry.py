@@ -1,0 +1,221 @@
+"""Box geometry for metrics and rewards: oriented-box overlap (separating axis theorem) and off-road.
+
+Boxes are (..., 5) arrays [x, y, heading, length, width]: box centre, heading in radians CCW from +x
+(the scene convention of scorp_sumo.scene). The overlap functions are written once over the array
+namespace of their input (numpy or torch), so the same code serves evaluation and training. Off-road
+uses shapely and is numpy only.
+
+Touching counts as overlap: boxes are closed sets, as for shapely's ``intersects``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+import shapely
+import torch
+
+from converters.geometry.boxes import box_corners
+from converters.geometry.road_edges import RoadEdgeIndex
+
+Array = Any  # np.ndarray or torch.Tensor
+
+# Cell classes of OffroadMap.grid.
+_OUTSIDE, _INSIDE, _BOUNDARY = 0, 1, 2
+_MAX_CELLS = 4_000_000
+
+
+def namespace(a: Array) -> ModuleType:
+    """torch for tensors, numpy otherwise: both accept the numpy-style calls used in this package."""
+    return torch if isinstance(a, torch.Tensor) else np
+
+
+def nonzero(mask: Array) -> tuple[Array, ...]:
+    """Index arrays of the True entries, one per dimension."""
+    return mask.nonzero(as_tuple=True) if isinstance(mask, torch.Tensor) else np.nonzero(mask)
+
+
+def _features(boxes: Array) -> Array:
+    """(..., 5) boxes → (..., 7) x, y, cos h, sin h, half length, half width, bounding radius."""
+    xp = namespace(boxes)
+    half_l, half_w = 0.5 * boxes[..., 3], 0.5 * boxes[..., 4]
+    return xp.stack([boxes[..., 0], boxes[..., 1], xp.cos(boxes[..., 2]), xp.sin(boxes[..., 2]), half_l, half_w,
+                     xp.hypot(half_l, half_w)], axis=-1)
+
+
+def _separated(fa: Array, fb: Array) -> Array:
+    """Broadcastable (..., 7) features → (...) bool: some axis of either box separates them."""
+    xp = namespace(fa)
+    dx, dy = fb[..., 0] - fa[..., 0], fb[..., 1] - fa[..., 1]
+    ca, sa, la, wa = fa[..., 2], fa[..., 3], fa[..., 4], fa[..., 5]
+    cb, sb, lb, wb = fb[..., 2], fb[..., 3], fb[..., 4], fb[..., 5]
+    # |cos| and |sin| of the relative heading: how much of one box's extents projects onto the other's axes.
+    c, s = xp.abs(ca * cb + sa * sb), xp.abs(sa * cb - ca * sb)
+    return ((xp.abs(dx * ca + dy * sa) > la + lb * c + wb * s)
+            | (xp.abs(dy * ca - dx * sa) > wa + lb * s + wb * c)
+            | (xp.abs(dx * cb + dy * sb) > lb + la * c + wa * s)
+            | (xp.abs(dy * cb - dx * sb) > wb + la * s + wa * c))
+
+
+def box_overlap(a: Array, b: Array) -> Array:
+    """Broadcastable (..., 5) boxes → (...) bool, dense: True where the two boxes overlap or touch."""
+    return ~_separated(_features(a), _features(b))
+
+
+def _reduce_leading(x: Array, op: str) -> Array:
+    """min/max of (..., A, T, k) over the leading dims and T → (A, k)."""
+    xp = namespace(x)
+    x = x.reshape((-1, *x.shape[-3:])) if x.ndim > 3 else x[None]
+    return (xp.amin if op == "min" else xp.amax)(x, axis=(0, 2))
+
+
+def _overlap(boxes: Array, valid: Array, others: Array, others_valid: Array, exclude_self: bool) -> Array:
+    xp = namespace(boxes)
+    feat_a, feat_b = _features(boxes), _features(others)  # (..., A, T, 7), (..., B, T, 7)
+    out = xp.zeros_like(valid[..., :, None, :] & others_valid[..., None, :, :])  # (..., A, B, T)
+    if 0 in out.shape:
+        return out
+    # Pairs whose bounding boxes over every step and candidate (widened by the box radii) never meet cannot
+    # overlap: the dense tests below run on the remaining pairs only. Invalid boxes do not widen the bounds.
+    inf = math.inf
+
+    def bounds(feat: Array, ok: Array) -> tuple[Array, Array]:
+        reach = feat[..., 6:7]
+        lo = xp.where(ok[..., None], feat[..., :2] - reach, inf)
+        hi = xp.where(ok[..., None], feat[..., :2] + reach, -inf)
+        return _reduce_leading(lo, "min"), _reduce_leading(hi, "max")  # (A, 2)
+
+    (lo_a, hi_a), (lo_b, hi_b) = bounds(feat_a, valid), bounds(feat_b, others_valid)
+    meet = ((lo_a[:, None] <= hi_b[None]) & (lo_b[None] <= hi_a[:, None])).all(axis=-1)  # (A, B)
+    if exclude_self:
+        meet = meet & ~(xp.eye(meet.shape[0], dtype=meet.dtype) if xp is np
+                        else torch.eye(meet.shape[0], dtype=torch.bool, device=meet.device))
+    i, j = nonzero(meet)  # (P,) candidate pairs
+    fa, fb = feat_a[..., i, :, :], feat_b[..., j, :, :]  # (..., P, T, 7)
+    dx, dy, reach = fb[..., 0] - fa[..., 0], fb[..., 1] - fa[..., 1], fa[..., 6] + fb[..., 6]
+    near = (dx * dx + dy * dy <= reach * reach) & valid[..., i, :] & others_valid[..., j, :]  # (..., P, T)
+    idx = nonzero(near)
+    hit = xp.zeros_like(near)
+    hit[idx] = ~_separated(fa[idx], fb[idx])  # SAT on the near pairs only
+    out[..., i, j, :] = hit
+    return out
+
+
+def cross_overlap(boxes: Array, valid: Array, others: Array, others_valid: Array) -> Array:
+    """Overlap of every box with every other box at the same step.
+
+    boxes (..., A, T, 5), valid (..., A, T); others (..., B, T, 5), others_valid (..., B, T)
+    → (..., A, B, T) bool, False wherever either box is invalid.
+    """
+    return _overlap(boxes, valid, others, others_valid, exclude_self=False)
+
+
+def pairwise_overlap(boxes: Array, valid: Array) -> Array:
+    """boxes (..., A, T, 5), valid (..., A, T) → (..., A, A, T) bool; an agent never overlaps itself."""
+    return _overlap(boxes, valid, boxes, valid, exclude_self=True)
+
+
+def overlaps_any(boxes: Array, valid: Array, others: Array | None = None, others_valid: Array | None = None) -> Array:
+    """(..., A, T) bool: the agent overlaps another of ``boxes`` or any of ``others`` (shapes as cross_overlap)."""
+    hit = pairwise_overlap(boxes, valid).any(axis=-2)
+    if others is not None:
+        hit = hit | cross_overlap(boxes, valid, others, others_valid).any(axis=-2)
+    return hit
+
+
+@dataclass(frozen=True)
+class OffroadMap:
+    """Where a point is on the road: the drivable-area polygon, optionally widened by WOMD road edges.
+
+    A point is on the road when the area (eroded by ``margin`` > 0, dilated by ``margin`` < 0) covers
+    it, boundary included, or when road edges are given and their signed distance is <= -margin.
+    Queries first look the point up in a grid of ``cell``-sized squares classified once as inside,
+    outside or boundary; only points in boundary cells reach shapely, so the answer stays exact.
+    """
+
+    area: shapely.Geometry  # prepared; already eroded/dilated by the margin
+    margin: float  # metres; > 0 demands that much clearance inside the road
+    road_edges: RoadEdgeIndex | None
+    origin: tuple[float, float]  # lower-left corner of the grid
+    cell: float  # metres
+    grid: np.ndarray  # (NY, NX) int8: 0 outside, 1 inside, 2 boundary
+
+    @classmethod
+    def build(cls, area: shapely.Geometry, margin: float = 0.0, road_edges: RoadEdgeIndex | None = None,
+              cell: float = 0.25) -> OffroadMap:
+        """``area``: e.g. converters.geometry.drivable.drivable_area(net); ``cell`` grows on nets so large that
+        the grid would pass 4 M cells."""
+        if not cell > 0:
+            raise ValueError(f"OffroadMap: cell must be > 0, got {cell}")
+        if margin:
+            area = area.buffer(-margin)  # rounded corners are polygons: within 0.5 % of the margin there
+        area = shapely.make_valid(area)
+        shapely.prepare(area)
+        x0, y0, x1, y1 = area.bounds if not area.is_empty else (0.0, 0.0, 0.0, 0.0)
+        cell = max(cell, math.sqrt((x1 - x0) * (y1 - y0) / _MAX_CELLS))  # bound the grid's memory on huge nets
+        x0, y0 = x0 - cell, y0 - cell
+        nx, ny = int((x1 - x0) / cell) + 2, int((y1 - y0) / cell) + 2
+        grid = cls._classify(area, (x0, y0), cell, nx, ny)
+        return cls(area, float(margin), road_edges, (float(x0), float(y0)), float(cell), grid)
+
+    @staticmethod
+    def _classify(area: shapely.Geometry, origin: tuple[float, float], cell: float, nx: int, ny: int) -> np.ndarray:
+        # Boundary cells: every cell that a piece of the boundary (pieces shorter than a cell) may touch,
+        # taken from each piece's bounding box widened by a hair; marking too many only costs speed.
+        grid = np.zeros((ny, nx), np.int8)
+        if area.is_empty:
+            return grid
+        lines = shapely.get_parts(shapely.segmentize(shapely.get_parts(area.boundary), 0.5 * cell))
+        xy, which = shapely.get_coordinates(lines, return_index=True)
+        same = which[1:] == which[:-1]
+        a, b = xy[:-1][same], xy[1:][same]
+        eps = 1e-6
+        lo = np.floor((np.minimum(a, b) - origin - eps) / cell).astype(np.int64)
+        hi = np.floor((np.maximum(a, b) - origin + eps) / cell).astype(np.int64)
+        for di in range(3):
+            for dj in range(3):
+                ix, iy = lo[:, 0] + di, lo[:, 1] + dj
+                keep = (ix <= hi[:, 0]) & (iy <= hi[:, 1])
+                grid[iy[keep], ix[keep]] = _BOUNDARY
+        # Every other cell lies wholly on one side: its centre decides.
+        iy, ix = np.nonzero(grid != _BOUNDARY)
+        inside = shapely.contains_xy(area, origin[0] + (ix + 0.5) * cell, origin[1] + (iy + 0.5) * cell)
+        grid[iy[inside], ix[inside]] = _INSIDE
+        return grid
+
+    def covers_xy(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Broadcastable (...) coordinates → (...) bool: the (margin-adjusted) area covers the point."""
+        x, y = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64))
+        ix = np.floor((x - self.origin[0]) / self.cell)
+        iy = np.floor((y - self.origin[1]) / self.cell)
+        ny, nx = self.grid.shape
+        in_grid = (ix >= 0) & (ix < nx) & (iy >= 0) & (iy < ny)  # NaN compares False: off the grid
+        cls = np.full(x.shape, _OUTSIDE, np.int8)
+        cls[in_grid] = self.grid[iy[in_grid].astype(np.int64), ix[in_grid].astype(np.int64)]
+        out = cls == _INSIDE
+        edge = cls == _BOUNDARY
+        out[edge] = shapely.intersects_xy(self.area, x[edge], y[edge])  # intersects a point = covers it
+        return out
+
+    def points_offroad(self, xy: np.ndarray) -> np.ndarray:
+        """(..., 2) points → (...) bool off the road (see the class docstring)."""
+        xy = np.asarray(xy, np.float64)
+        off = ~self.covers_xy(xy[..., 0], xy[..., 1])
+        if self.road_edges is not None and off.any():
+            off[off] = self.road_edges.signed_distance(xy[off]) > -self.margin
+        return off
+
+    def boxes_offroad(self, boxes: np.ndarray, valid: np.ndarray | None = None) -> np.ndarray:
+        """(..., 5) boxes, (...) validity → (...) bool: some corner is off the road (False where invalid)."""
+        boxes = np.asarray(boxes, np.float64)
+        corners = box_corners(boxes[..., 0], boxes[..., 1], boxes[..., 2], boxes[..., 3], boxes[..., 4])  # (..., 4, 2)
+        if valid is None:
+            return self.points_offroad(corners).any(axis=-1)
+        valid = np.asarray(valid, bool)
+        out = np.zeros(boxes.shape[:-1], bool)
+        out[valid] = self.points_offroad(corners[valid]).any(axis=-1)
+        return out

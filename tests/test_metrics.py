@@ -1,0 +1,339 @@
+"""Rewards and closed-loop metrics: SAT and off-road against shapely, a real SUMO run, scripted episodes."""
+
+from __future__ import annotations
+
+import math
+import os
+import subprocess
+
+import numpy as np
+import pytest
+import shapely
+import torch
+
+from converters.geometry.boxes import box_corners
+from converters.geometry.road_edges import RoadEdgeIndex
+from scorp_sumo.metrics import (
+    KinematicsConfig,
+    OffroadMap,
+    RewardConfig,
+    Routes,
+    aggregate,
+    box_overlap,
+    constant_velocity,
+    cross_overlap,
+    episode_metrics,
+    fast_planning_reward,
+    format_aggregate,
+    infeasible_steps,
+    overlaps_any,
+    pairwise_overlap,
+    planning_reward,
+)
+
+TOL = 1e-6  # SAT and shapely may disagree only on pairs that touch: distance and intersection area below this
+
+
+def random_boxes(rng: np.random.Generator, shape: tuple[int, ...], spread: float = 3.0) -> np.ndarray:
+    """(..., 5) boxes near the origin, so that about half the pairs overlap."""
+    return np.concatenate([rng.normal(0, spread, (*shape, 2)), rng.uniform(-math.pi, math.pi, (*shape, 1)),
+                           rng.uniform(0.5, 6.0, (*shape, 1)), rng.uniform(0.4, 2.5, (*shape, 1))], axis=-1)
+
+
+def polygons(boxes: np.ndarray) -> np.ndarray:
+    return shapely.polygons(box_corners(*np.moveaxis(boxes, -1, 0)))
+
+
+def test_sat_equals_shapely_on_random_pairs():
+    rng = np.random.default_rng(0)
+    a, b = random_boxes(rng, (5000,), 1.5), random_boxes(rng, (5000,), 1.5)
+    b[:500, 2] = a[:500, 2]  # parallel boxes: edges that coincide are the SAT's degenerate case
+    b[500:1000, 2] = a[500:1000, 2] + math.pi / 2
+    ours = box_overlap(a, b)
+    pa, pb = polygons(a), polygons(b)
+    theirs = shapely.intersects(pa, pb)
+    assert 0.3 < ours.mean() < 0.7
+    differ = ours != theirs
+    touching = (shapely.distance(pa, pb) < TOL) & (shapely.area(shapely.intersection(pa, pb)) < TOL)
+    assert not (differ & ~touching).any()
+    # Boxes placed to touch exactly (side by side, gap 0) and just apart.
+    side = np.array([0.0, 0.0, 0.3, 4.0, 2.0])
+    for gap, expect in ((0.0, True), (1e-3, False), (-1e-3, True)):
+        other = side + np.array([-math.sin(0.3) * (2.0 + gap), math.cos(0.3) * (2.0 + gap), 0, 0, 0])
+        assert bool(box_overlap(side, other)) is expect
+
+
+def test_torch_overlap_equals_numpy_and_pairs_are_dense_sat():
+    rng = np.random.default_rng(1)
+    boxes, others = random_boxes(rng, (3, 9, 7), 6.0), random_boxes(rng, (3, 5, 7), 6.0)
+    valid, others_valid = rng.random((3, 9, 7)) > 0.2, rng.random((3, 5, 7)) > 0.2
+    pair = pairwise_overlap(boxes, valid)
+    dense = box_overlap(boxes[:, :, None], boxes[:, None]) & valid[:, :, None] & valid[:, None]
+    assert (pair == (dense & ~np.eye(9, dtype=bool)[:, :, None])).all() and pair.any()
+    cross = cross_overlap(boxes, valid, others, others_valid)
+    dense = box_overlap(boxes[:, :, None], others[:, None]) & valid[:, :, None] & others_valid[:, None]
+    assert (cross == dense).all()
+    t = [torch.as_tensor(x) for x in (boxes, valid, others, others_valid)]
+    assert (pairwise_overlap(t[0], t[1]).numpy() == pair).all()
+    assert (cross_overlap(*t).numpy() == cross).all()
+    assert (overlaps_any(*t).numpy() == (pair.any(axis=-2) | cross.any(axis=-2))).all()
+
+
+def ring(n: int, r: float, cx: float = 0.0, cy: float = 0.0) -> np.ndarray:
+    a = np.linspace(0, 2 * math.pi, n, endpoint=False)
+    return np.column_stack([cx + r * np.cos(a), cy + r * np.sin(a)])
+
+
+@pytest.fixture(scope="module")
+def road_area() -> shapely.Geometry:
+    """A ring road with a hole, a straight road crossing it, and a separate square: boundary cases of all kinds."""
+    ring_road = shapely.Polygon(ring(64, 40.0), [ring(48, 33.0)])
+    cross = shapely.LineString([(-60, 3), (60, 3)]).buffer(3.5, cap_style="flat")
+    return shapely.union_all([ring_road, cross, shapely.box(70, -10, 80, 0)])
+
+
+def test_offroad_equals_shapely_covers(road_area):
+    rng = np.random.default_rng(2)
+    road = OffroadMap.build(road_area, cell=0.5)
+    pts = rng.uniform(-70, 90, (20000, 2))
+    verts = shapely.get_coordinates(road_area.boundary)
+    edge = shapely.line_interpolate_point(road_area.boundary, rng.uniform(0, 1, 2000), normalized=True)
+    pts = np.concatenate([pts, verts, shapely.get_coordinates(edge)])  # boundary points: covered, not contained
+    expected = shapely.covers(road_area, shapely.points(pts))
+    assert (road.points_offroad(pts) == ~expected).all()
+    assert expected.mean() > 0.1 and (~expected).mean() > 0.1
+    # Margins use the eroded / dilated polygon.
+    for margin in (0.5, -0.5):
+        m = OffroadMap.build(road_area, margin=margin, cell=0.5)
+        expected = shapely.covers(road_area.buffer(-margin), shapely.points(pts[:20000]))
+        assert (m.points_offroad(pts[:20000]) == ~expected).all()
+
+
+def test_offroad_boxes_and_road_edges():
+    lane = shapely.box(0, 0, 100, 3.5)
+    road = OffroadMap.build(lane)
+    boxes = np.array([[50, 1.75, 0, 4, 2], [50, 3.0, 0, 4, 2], [50, 1.75, math.pi / 2, 4, 2], [200, 0, 0, 4, 2]])
+    assert road.boxes_offroad(boxes).tolist() == [False, True, True, True]
+    assert road.boxes_offroad(boxes, np.array([True, False, True, False])).tolist() == [False, False, True, False]
+    # A road edge 2 m above the lane (road on its left: drawn right to left) widens the road to the shoulder.
+    edges = RoadEdgeIndex.from_polylines([np.array([[100.0, 5.5], [0.0, 5.5]])])
+    wide = OffroadMap.build(lane, road_edges=edges)
+    assert wide.boxes_offroad(boxes[:2]).tolist() == [False, False]
+    assert wide.points_offroad(np.array([[50, 5.4], [50, 5.6]])).tolist() == [False, True]
+
+
+def test_projection_equals_brute_force_and_torch():
+    rng = np.random.default_rng(3)
+    lines = [np.cumsum(rng.normal(0, 2, (int(rng.integers(3, 50)), 2)), axis=0) for _ in range(6)]
+    routes = Routes.from_polylines(lines, simplify=0)
+    xy = rng.normal(0, 8, (4, 6, 11, 2))
+    s = routes.project(xy)
+    for a, line in enumerate(lines):
+        d = np.diff(line, axis=0)
+        seg = np.hypot(d[:, 0], d[:, 1])
+        cum = np.r_[0.0, np.cumsum(seg)]
+        p = xy[:, a, :, None, :]  # (4, 11, 1, 2)
+        t = np.clip(((p - line[:-1]) * d).sum(-1) / seg**2, 0, 1)
+        dist = np.hypot(*np.moveaxis(p - line[:-1] - t[..., None] * d, -1, 0))
+        k = dist.argmin(-1)
+        expected = np.take_along_axis(cum[:-1] + t * seg, k[..., None], -1)[..., 0]
+        np.testing.assert_allclose(s[:, a], expected, atol=1e-9)
+    np.testing.assert_allclose(routes.project(torch.as_tensor(xy)).numpy(), s, atol=1e-9)
+
+
+def test_kinematics_flags_hard_brake_and_sharp_turn_but_not_slow_turning():
+    kin = KinematicsConfig()
+    t = np.arange(11) * 0.1
+    speed = np.where(t < 0.5, 10.0, 10.0 - 8.0 * (t - 0.5) / 0.1 * 0.1)  # from 0.5 s: -8 m/s² brake
+    states = np.stack([np.cumsum(speed) * 0.1, 0 * t, 0 * t, speed], axis=-1)
+    bad = infeasible_steps(states, np.ones(11, bool), kin)
+    assert bad.tolist() == [False] * 5 + [True] * 5
+    slow_turn = np.stack([0 * t, 0 * t, t * 0.5, np.full(11, 0.5)], axis=-1)  # 10 1/m at 0.5 m/s: not checked
+    assert not infeasible_steps(slow_turn, np.ones(11, bool), kin).any()
+    fast_turn = slow_turn.copy()
+    fast_turn[:, 3] = 5.0  # 0.5 rad/s at 5 m/s: curvature 0.1 → fine; 2 rad/s → 0.4 → infeasible
+    assert not infeasible_steps(fast_turn, np.ones(11, bool), kin).any()
+    fast_turn[:, 2] = t * 2.0
+    assert infeasible_steps(torch.as_tensor(fast_turn), torch.ones(11, dtype=torch.bool), kin).all()
+
+
+def constant_tracks(x0, y0, heading, speed, steps, size=(4.0, 2.0)) -> tuple[np.ndarray, np.ndarray]:
+    """(A, S, 5) boxes and (A, S) speeds moving straight at constant speed."""
+    st = constant_velocity(np.column_stack([x0, y0, heading, speed]).astype(float), steps - 1, 0.1)  # (A, S, 4)
+    boxes = np.concatenate([st[..., :3], np.broadcast_to(np.array(size, float), (*st.shape[:2], 2))], -1)
+    return boxes, st[..., 3]
+
+
+def test_scripted_episode_gives_the_constructed_metrics():
+    road = OffroadMap.build(shapely.box(-10, -20, 200, 20))
+    s = 50
+    boxes, speed = constant_tracks([0, 0, 0, 100], [-15, 0, 10, 0], [0, 0, 0, 0], [10, 10, 10, 5], s)
+    boxes[0, :, 1] -= np.maximum(np.arange(s) - 19, 0) * 0.5  # agent 0 drifts: on the edge y=-20 at 27, out at 28
+    boxes[2, 25:, 1] = 2.0  # agent 2 jumps beside agent 1 at step 25 (overlap 0 → 2 m between centres, width 2)
+    boxes[2, 25:, 0] = boxes[1, 25:, 0]
+    speed[3, 30] = 4.0  # agent 3 brakes at -10 m/s² for one step and speeds up again: two infeasible steps
+    valid = np.ones((4, s), bool)
+    ref = boxes[..., :2] + np.array([0.0, 3.0])  # reference 3 m to the side all along → ADE = 3
+    m = episode_metrics(boxes, speed, valid, np.zeros((0, s, 5)), np.zeros((0, s), bool), road, ref, valid)
+    assert m.values["CR"] == 50.0 and m.values["OR"] == 25.0
+    assert m.first_collision.tolist() == [-1, 25, 25, -1]
+    assert m.first_offroad.tolist() == [28, -1, -1, -1]
+    assert m.values["AS"] == pytest.approx((35 * s - 1) / (4 * s)) and m.values["ADE"] == pytest.approx(3.0)
+    assert m.values["Kin"] == pytest.approx(100 * 2 / (4 * (s - 1)))
+    assert m.counted.all()
+
+
+def test_episode_edge_cases():
+    road = OffroadMap.build(shapely.box(-10, -5, 200, 5))
+    s = 20
+    boxes, speed = constant_tracks([0, 3, 50, 100], [0, 0, 0, 0], [0, 0, 0, 0], [5, 5, 5, 5], s)
+    boxes[3, :5, 1] = 4.5  # agent 3 starts half off the road, comes back at step 5: not an off-road event
+    boxes[3, 12, 1] = 4.5  # ... but leaving again at step 12 is
+    valid = np.ones((4, s), bool)
+    valid[2, 10:] = False  # agent 2 leaves the map at step 10
+    valid[1, 5:8] = False
+    bg, _ = constant_tracks([50.5], [0.0], [0.0], [5.0], s)  # overlapping agent 2 from step 0: forgiven...
+    bg[0, 6:, 0] += 10.0  # ... separated from step 6 ...
+    bg[0, 8:9, 0] = boxes[2, 8:9, 0]  # ... back in contact at step 8: a collision
+    m = episode_metrics(boxes, speed, valid, bg, np.ones((1, s), bool), road, boxes[..., :2], valid)
+    # Agents 0 and 1 overlap from step 0 (4 m long, 3 m apart) and never separate while both valid: forgiven.
+    assert m.first_collision.tolist() == [-1, -1, 8, -1]
+    assert m.first_offroad.tolist() == [-1, -1, -1, 12]
+    assert m.values["CR"] == 25.0 and m.values["OR"] == 25.0 and m.values["ADE"] == 0.0
+    none = episode_metrics(boxes, speed, np.zeros((4, s), bool), bg, np.ones((1, s), bool), road, boxes[..., :2],
+                           valid)
+    assert all(math.isnan(v) for v in none.values.values()) and not none.counted.any()
+
+
+def test_aggregate_and_format():
+    agg = aggregate([{"CR": 10.0, "AS": 5.0}, {"CR": 20.0, "AS": math.nan}, {"CR": 30.0, "AS": 7.0}])
+    assert agg["CR"] == (20.0, 10.0) and agg["AS"] == (6.0, pytest.approx(math.sqrt(2)))
+    assert format_aggregate(agg) == "CR 20.00 ± 10.00 % | AS 6.00 ± 1.41 m/s"
+
+
+def reward_inputs(g: int = 3, a: int = 2, h: int = 40):
+    """Two agents driving east on a straight road at 10 m/s, one background car ahead in lane 0."""
+    t = np.arange(h + 1) * 0.1
+    states = np.zeros((g, a, h + 1, 4))
+    states[:, 0, :, 0], states[:, 1, :, 0] = 10 * t, 10 * t
+    states[:, 1, :, 1] = 4.0
+    states[..., 3] = 10.0
+    size = np.array([[4.0, 2.0], [4.0, 2.0]])
+    routes = Routes.from_polylines([np.array([[-10.0, 0.0], [500.0, 0.0]]), np.array([[-10.0, 4.0], [500.0, 4.0]])])
+    road = OffroadMap.build(shapely.box(-20, -2, 600, 6))
+    bg_state, bg_size = np.array([[15.0, 0.0, 0.0, 5.0]]), np.array([[4.0, 2.0]])  # caught up after 2.2 s
+    return states, size, np.ones((g, a, h + 1), bool), bg_state, bg_size, np.ones(1, bool), routes, road
+
+
+def test_reward_orders_candidates_and_respects_weights():
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs()
+    states[1, 0, :, 0] = np.minimum(states[1, 0, :, 0], 20.0)  # candidate 1: agent 0 stops before the car ahead
+    states[1, 0, 20:, 3] = 0.0
+    states[2, 1, :, 1] = 4.0 + np.arange(41) * 0.05  # candidate 2: agent 1 drifts off the road (y > 6)
+    cfg = RewardConfig(s_max=1.0)
+    r = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, cfg)
+    assert r.terms["collision"][0, 0] < 0 and r.terms["collision"][1, 0] == 0  # candidate 0 hits the car ahead
+    assert r.total[1] > r.total[0]
+    assert r.terms["offroad"][2, 1] < 0 and r.terms["offroad"][0].sum() == 0
+    np.testing.assert_allclose(r.terms["efficiency"][0], [40.0, 40.0])  # 1 m per step / s_max 1 m, 40 steps
+    np.testing.assert_allclose(r.terms["efficiency"][1, 0], 20.0)  # 20 m of progress
+    expected = (8 * r.terms["collision"] + r.terms["offroad"] + 4 * r.terms["efficiency"]).mean(axis=-1)
+    np.testing.assert_allclose(r.total, expected)
+    half = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, RewardConfig(s_max=2.0))
+    np.testing.assert_allclose(half.terms["efficiency"], r.terms["efficiency"] / 2)  # proportional to distance
+    w = RewardConfig(s_max=1.0, w_collision=0.0, w_efficiency=1.0, w_offroad=3.0)
+    rw = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, w)
+    np.testing.assert_allclose(rw.total, (3 * r.terms["offroad"] + r.terms["efficiency"]).mean(axis=-1))
+
+
+def test_fast_mode_equals_branch_states_when_background_is_constant_velocity():
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs(g=4)
+    states[2, 0, :, 0] *= 1.3
+    fast = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road)
+    bg_states = constant_velocity(bg, 40, 0.1)  # what a branch with a constant-velocity car returns
+    bg_boxes = np.concatenate([bg_states[..., :3], np.broadcast_to(bg_size[:, None], (1, 41, 2))], -1)
+    ctrl_boxes = np.concatenate([states[..., :3], np.broadcast_to(size[None, :, None], (4, 2, 41, 2))], -1)
+    branch = planning_reward(ctrl_boxes, states[..., 3], valid, np.repeat(bg_boxes[None], 4, 0),
+                             np.ones((4, 1, 41), bool), routes, road)
+    np.testing.assert_array_equal(fast.total, branch.total)
+    for k in fast.terms:
+        np.testing.assert_array_equal(fast.terms[k], branch.terms[k])
+
+
+def test_configs_refuse_bad_values():
+    with pytest.raises(ValueError, match="w_collision"):
+        RewardConfig(w_collision=-1)
+    with pytest.raises(ValueError, match="s_max"):
+        RewardConfig(s_max=0)
+    with pytest.raises(ValueError, match="horizon"):
+        RewardConfig(horizon=0)
+    with pytest.raises(ValueError, match="max_accel"):
+        KinematicsConfig(max_accel=0)
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs(h=10)
+    with pytest.raises(ValueError, match="horizon"):
+        fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road)
+
+
+NODES = '<nodes><node id="a" x="0" y="0"/><node id="b" x="300" y="0"/></nodes>'
+EDGES = '<edges><edge id="e" from="a" to="b" numLanes="2" speed="30" width="3.6"/></edges>'
+ROUTES = """<routes>
+  <vType id="truck" length="5" width="2.5" minGap="1" sigma="0"/>
+  <route id="r" edges="e"/>
+  <vehicle id="lead" type="truck" route="r" depart="0" departLane="0" departPos="60"/>
+  <vehicle id="follow" type="truck" route="r" depart="0" departLane="0" departPos="40"/>
+  <vehicle id="left" type="truck" route="r" depart="0" departLane="0" departPos="150"/>
+  <vehicle id="right" type="truck" route="r" depart="0" departLane="1" departPos="150"/>
+</routes>"""
+
+
+def test_real_sumo_rear_end_and_side_swipe(tmp_path):
+    import libsumo
+    import sumo
+
+    (tmp_path / "n.nod.xml").write_text(NODES)
+    (tmp_path / "n.edg.xml").write_text(EDGES)
+    (tmp_path / "r.rou.xml").write_text(ROUTES)
+    net = tmp_path / "n.net.xml"
+    subprocess.run([os.path.join(sumo.SUMO_HOME, "bin", "netconvert"), "-n", str(tmp_path / "n.nod.xml"),
+                    "-e", str(tmp_path / "n.edg.xml"), "-o", str(net), "--no-warnings"],
+                   check=True, capture_output=True)
+    libsumo.start(["sumo", "-n", str(net), "-r", str(tmp_path / "r.rou.xml"), "--step-length", "0.1",
+                   "--collision.action", "warn", "--collision.mingap-factor", "0", "--no-warnings", "--no-step-log"])
+    try:
+        libsumo.simulationStep()
+        ids = ("lead", "follow", "left", "right")
+        y0, y1 = (libsumo.lane.getShape(f"e_{i}")[0][1] for i in (0, 1))
+        for v in ids:
+            libsumo.vehicle.setSpeedMode(v, 0)
+            libsumo.vehicle.setLaneChangeMode(v, 0)
+        boxes, reported = [], []
+        for k in range(20):
+            hit = k >= 10  # both events start at step 10
+            # Front-bumper positions: the follower's front 0.5 m into the lead's rear; the side pair 0.3 m
+            # into each other sideways, each still nearer its own lane centre.
+            side = 0.7 if hit else 0.5
+            fronts = {"lead": (65.0 + k, y0, 0), "follow": (65.0 + k - 5.0 + (0.5 if hit else -2.0), y0, 0),
+                      "left": (155.0 + k, y0 + side, 0), "right": (155.0 + k, y1 - side, 1)}
+            for v, (x, y, lane) in fronts.items():
+                libsumo.vehicle.moveToXY(v, "e", lane, x, y, 90.0, keepRoute=2)
+                libsumo.vehicle.setSpeed(v, 10.0)
+            libsumo.simulationStep()
+            reported.append({frozenset((c.collider, c.victim)) for c in libsumo.simulation.getCollisions()})
+            row = []
+            for v in ids:
+                (fx, fy), h = libsumo.vehicle.getPosition(v), math.radians(90.0 - libsumo.vehicle.getAngle(v))
+                length, width = libsumo.vehicle.getLength(v), libsumo.vehicle.getWidth(v)
+                row.append([fx - length / 2 * math.cos(h), fy - length / 2 * math.sin(h), h, length, width])
+            boxes.append(row)
+    finally:
+        libsumo.close()
+    boxes = np.array(boxes).transpose(1, 0, 2)  # (4, 20, 5)
+    ours = pairwise_overlap(boxes, np.ones((4, 20), bool))
+    rear, side = ours[0, 1], ours[2, 3]
+    assert rear.tolist() == [False] * 10 + [True] * 10
+    assert side.tolist() == [False] * 10 + [True] * 10
+    assert not ours[0, 2:].any() and not ours[1, 2:].any()
+    sumo_rear = [frozenset(("lead", "follow")) in r for r in reported]
+    sumo_side = [frozenset(("left", "right")) in r for r in reported]
+    assert any(sumo_rear[10:]) and not any(sumo_rear[:10])  # SUMO sees the rear-end ...
+    assert not any(sumo_side)  # ... and misses the side-swipe that our check counts
