@@ -28,6 +28,9 @@ from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import AGENT_TYPES, AgentArrays
 from scorp_sumo.sim.poses import from_sumo, heading_to_sumo_angle
 
+# moveToXY keepRoute bits: 1 keep the route, 2 exact position (may leave the lane), 4 map onto route
+# lanes only. 7 places CAVs exactly while their route stays theirs, also inside junctions.
+_KEEP_ROUTE = 7
 _VCLASS_KIND = {"pedestrian": 1, "bicycle": 2}
 _WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")
 CAV_SELECTIONS = ("roles", "sdc", "radius", "all")
@@ -47,6 +50,8 @@ class SimConfig:
         "help": "which vehicles the planner controls: roles (SDC, tracks_to_predict, objects_of_interest), "
                 "sdc, radius (all within --cav-radius-m of the SDC or scene centre), all"})
     cav_radius_m: float = field(default=40.0, metadata={"help": "radius for --cav-selection radius"})
+    cavs: str = field(default="", metadata={
+        "help": "comma-separated SUMO vehicle ids to control instead of --cav-selection (those present at the start)"})
     max_cavs: int = field(default=32, metadata={"help": "at most this many CAVs (the planner's N_a)"})
     area_radius_m: float = field(default=120.0, metadata={
         "help": "background agents within this distance of any CAV are part of the reported state"})
@@ -146,7 +151,9 @@ class CoSim:
 
     def __init__(self, source: ScenarioSource, config: SimConfig = SimConfig()) -> None:
         self.source, self.config = source, config
-        self.roadmap = RoadMap.from_net(source.net)
+        self.net = sumolib.net.readNet(str(source.net), withInternal=True)
+        self.roadmap = RoadMap.from_net(self.net)
+        self._route_lanes: dict[str, tuple[tuple[str, ...], _RouteLanes]] = {}
         self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
         self._log_dir.mkdir(parents=True, exist_ok=True)
         self._state_file = str(self._log_dir / f"branch-{os.getpid()}.xml")
@@ -273,7 +280,9 @@ class CoSim:
     def _choose_cavs(self) -> tuple[str, ...]:
         present = libsumo.vehicle.getIDList()
         cfg, bundle = self.config, self.source.bundle
-        if bundle is not None:
+        if cfg.cavs:
+            chosen = [v for v in cfg.cavs.split(",") if v in present]
+        elif bundle is not None:
             ids = bundle.tracks.sumo_id
             role_rank = {}
             for i in np.flatnonzero(ids != ""):
@@ -311,6 +320,14 @@ class CoSim:
                 libsumo.vehicle.setLaneChangeMode(vid, 0)
                 self._size(vid)
 
+    def _lanes_of(self, vid: str) -> _RouteLanes:
+        route = libsumo.vehicle.getRoute(vid)
+        cached = self._route_lanes.get(vid)
+        if cached is None or cached[0] != route:
+            cached = (route, _RouteLanes(self.net, route))
+            self._route_lanes[vid] = cached
+        return cached[1]
+
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
         snap = self.snapshot()
@@ -329,10 +346,10 @@ class CoSim:
                     continue
                 x, y, h, v = (float(c) for c in cav_states[a])
                 fx, fy = x + 0.5 * length[a] * math.cos(h), y + 0.5 * length[a] * math.sin(h)
-                route = libsumo.vehicle.getRoute(vid)
-                # The route edge as a hint keeps junction mapping from rewriting the route.
-                hint = route[min(libsumo.vehicle.getRouteIndex(vid), len(route) - 1)] if route else ""
-                libsumo.vehicle.moveToXY(vid, hint, -1, fx, fy, float(heading_to_sumo_angle(h)), 2,
+                # The route lane nearest the planned pose as a hint keeps junction mapping from putting the
+                # CAV on another approach's internal lane and rewriting its route.
+                edge, lane = self._lanes_of(vid).nearest(fx, fy)
+                libsumo.vehicle.moveToXY(vid, edge, lane, fx, fy, float(heading_to_sumo_angle(h)), _KEEP_ROUTE,
                                          self.config.match_threshold_m)
                 libsumo.vehicle.setSpeed(vid, max(v, 0.0))
         self._guard(libsumo.simulationStep)
@@ -385,7 +402,7 @@ class CoSim:
         Background vehicles react to each candidate. speed/lane-change modes are not part of SUMO's saved
         state, so they are re-applied after every load.
         """
-        g_count, a_count, horizon, _ = candidates.shape
+        g_count, a_count = candidates.shape[:2]
         if a_count != len(self.cav_ids):
             raise ValueError(f"branch: candidates plan {a_count} CAVs, the episode has {len(self.cav_ids)}")
         lost = set(self._cav_lost)
@@ -440,6 +457,52 @@ class CoSim:
                     valid[a, k] = True
         self._load(set())
         return out, valid
+
+
+class _RouteLanes:
+    """Segments of every lane a route can use (its edges' lanes and the junction lanes between them)."""
+
+    def __init__(self, net: sumolib.net.Net, route: tuple[str, ...]) -> None:
+        lanes = []
+        for i, edge_id in enumerate(route):
+            edge = net.getEdge(edge_id)
+            lanes += edge.getLanes()
+            if i + 1 < len(route):
+                for con in edge.getConnections(net.getEdge(route[i + 1])):
+                    if con.getViaLaneID():
+                        lanes.append(net.getLane(con.getViaLaneID()))
+        starts, ends, owner = [], [], []
+        self.names: list[tuple[str, int]] = []
+        for lane in lanes:
+            shape = np.asarray(lane.getShape(), np.float64)[:, :2]
+            if len(shape) < 2:
+                continue
+            starts.append(shape[:-1])
+            ends.append(shape[1:])
+            owner.append(np.full(len(shape) - 1, len(self.names)))
+            self.names.append(self._hint(lane))
+        self.a = np.concatenate(starts) if starts else np.zeros((0, 2))
+        self.d = (np.concatenate(ends) if ends else np.zeros((0, 2))) - self.a
+        self.len2 = np.maximum(np.einsum("ij,ij->i", self.d, self.d), 1e-12)
+        self.owner = np.concatenate(owner) if owner else np.zeros(0, np.int64)
+
+    @staticmethod
+    def _hint(lane) -> tuple[str, int]:
+        """moveToXY hint for a lane; a junction-internal lane hints the route edge it leads to."""
+        edge = lane.getEdge()
+        if edge.getFunction() != "internal":
+            return edge.getID(), lane.getIndex()
+        out = lane.getOutgoing()[0].getToLane() if lane.getOutgoing() else None
+        return (out.getEdge().getID(), out.getIndex()) if out is not None else ("", -1)
+
+    def nearest(self, x: float, y: float) -> tuple[str, int]:
+        """(edge id, lane index) of the route lane nearest to (x, y); ('', -1) for an empty route."""
+        if not len(self.owner):
+            return "", -1
+        p = np.array([x, y]) - self.a
+        t = np.clip(np.einsum("ij,ij->i", p, self.d) / self.len2, 0.0, 1.0)
+        gap = p - t[:, None] * self.d
+        return self.names[int(self.owner[np.argmin(np.einsum("ij,ij->i", gap, gap))])]
 
 
 def _near(x: float, y: float, anchors: np.ndarray, radius: float) -> bool:
