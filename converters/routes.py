@@ -258,8 +258,8 @@ def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin
     for r in sorted(routes, key=lambda r: (r.depart_step, r.sumo_id)):
         checks = ' insertionChecks="none"' if r.depart_step == begin_step else ""
         lines.append(f'    <vehicle id={quoteattr(r.sumo_id)} type="{r.sumo_id}_type" '
-                     f'depart="{(r.depart_step - 1) * dt:.2f}" departLane="{r.depart_lane}" departPos="{r.depart_pos:.2f}" '
-                     f'departSpeed="{r.depart_speed:.2f}"{checks}>')
+                     f'depart="{(r.depart_step - 1) * dt:.2f}" departLane="{r.depart_lane}" '
+                     f'departPos="{r.depart_pos:.2f}" departSpeed="{r.depart_speed:.2f}"{checks}>')
         lines.append(f'        <route edges="{" ".join(r.edges)}"/>')
         lines.append('    </vehicle>')
     lines.append('</routes>')

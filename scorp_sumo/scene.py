@@ -221,7 +221,8 @@ def build_context(agents: AgentArrays, roadmap, tl_states: np.ndarray, config: S
         return x.float() if x.is_floating_point() else x
 
     context = SceneContext(
-        frame=torch.from_numpy(frame[None].astype(np.float64)), agent_pose=t(pose), agent_speed=t(speed), agent_size=t(size), agent_type=t(kind),
+        frame=torch.from_numpy(frame[None].astype(np.float64)), agent_pose=t(pose), agent_speed=t(speed),
+        agent_size=t(size), agent_type=t(kind),
         agent_valid=t(valid), agent_controlled=t(controlled), map_points=t(map_points), map_pose=t(map_pose),
         map_type=t(map_type), map_valid=t(map_valid), tl_pose=t(tl_pose), tl_state=t(tl_state),
         tl_valid=t(tl_valid), **targets)
