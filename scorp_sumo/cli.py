@@ -105,7 +105,13 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_cmd_convert)
 
 
-SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect, _add_convert)
+def _add_pretrain(sub: argparse._SubParsersAction) -> None:
+    from scorp_sumo.train.pretrain import add_pretrain_parser
+
+    add_pretrain_parser(sub)
+
+
+SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect, _add_convert, _add_pretrain)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,337 @@
+"""The SCORP planner network: a query-centric scene encoder and a multi-agent diffusion denoiser.
+
+One self-contained file in the style of DiT's models.py. Shapes: B scenes, G candidates per scene,
+A agents, M polylines of W points, L traffic lights, N = A + M + L scene tokens, T plan steps,
+D width, H heads, K neighbours of a query.
+
+Every token lives in its own local frame (agents: current pose; polylines: first point and first
+segment; lights: stop point and lane heading) and carries only frame-free features; attention keys
+and values get an embedding of each neighbour's pose *in the query's frame*, so the network is
+invariant to the scene frame. The denoiser predicts the clean chunk of normalised controls
+(x0-prediction) for all agents jointly; its tokens are the noisy chunks rolled out through the
+dynamics in each agent's own frame.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+from scorp_sumo.dynamics import ControlNormalizer, rollout
+from scorp_sumo.planner.presets import PlannerConfig
+from scorp_sumo.scene import AGENT_TYPES, MAP_TYPES, TL_STATES, SceneContext
+
+POS_SCALE = 30.0  # metres -> O(1) network inputs
+SPEED_SCALE = 10.0
+
+
+def mlp(d_in: int, d_hidden: int, d_out: int) -> nn.Sequential:
+    return nn.Sequential(nn.Linear(d_in, d_hidden), nn.GELU(), nn.Linear(d_hidden, d_out))
+
+
+def modulate(x: torch.Tensor, shift: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
+    return x * (1 + scale) + shift
+
+
+def relative_pose(query: torch.Tensor, key: torch.Tensor) -> torch.Tensor:
+    """Features of key poses (..., Q, K, 3) in the frames of query poses (..., Q, 3): (..., Q, K, 5)."""
+    c, s = torch.cos(query[..., None, 2]), torch.sin(query[..., None, 2])  # (..., Q, 1)
+    dx, dy = key[..., 0] - query[..., None, 0], key[..., 1] - query[..., None, 1]  # (..., Q, K)
+    dpsi = key[..., 2] - query[..., None, 2]
+    lx, ly = (c * dx + s * dy) / POS_SCALE, (-s * dx + c * dy) / POS_SCALE
+    dist = torch.sqrt(lx * lx + ly * ly + 1e-12)
+    return torch.stack([lx, ly, torch.cos(dpsi), torch.sin(dpsi), dist], dim=-1)  # (..., Q, K, 5)
+
+
+def gather(x: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+    """Rows ``index`` (B, Q, K) of x (B, N, ...) -> (B, Q, K, ...)."""
+    b, q, k = index.shape
+    flat = index.reshape(b, q * k, *([1] * (x.dim() - 2))).expand(b, q * k, *x.shape[2:])
+    return x.gather(1, flat).reshape(b, q, k, *x.shape[2:])
+
+
+def nearest(query_pos: torch.Tensor, key_pos: torch.Tensor, key_valid: torch.Tensor,
+            k: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """The k nearest valid keys of each query: index (B, Q, k) and mask (B, Q, k); k is cut to N."""
+    dist = torch.cdist(query_pos, key_pos)  # (B, Q, N)
+    dist = dist.masked_fill(~key_valid[:, None, :], math.inf)
+    dist, index = dist.topk(min(k, key_pos.shape[1]), dim=-1, largest=False)  # (B, Q, k)
+    return index, torch.isfinite(dist)
+
+
+def step_embedding(step: torch.Tensor, dim: int, max_period: float = 10_000.0) -> torch.Tensor:
+    """Sinusoidal embedding of diffusion steps (...) -> (..., dim)."""
+    half = dim // 2
+    freqs = torch.exp(-math.log(max_period) * torch.arange(half, device=step.device, dtype=torch.float32) / half)
+    args = step.float()[..., None] * freqs  # (..., half)
+    return torch.cat([torch.cos(args), torch.sin(args)], dim=-1)  # (..., dim)
+
+
+class RelativeAttention(nn.Module):
+    """Attention of each query over its own set of neighbours, whose keys and values include the
+    neighbour's relative pose embedding. Keys/values are built by the caller (``kv``) so that the
+    parts that do not change between denoising steps can be cached."""
+
+    def __init__(self, dim: int, heads: int) -> None:
+        super().__init__()
+        self.heads = heads
+        self.to_q = nn.Linear(dim, dim)
+        self.to_kv = nn.Linear(dim, 2 * dim)
+        self.to_rel = nn.Linear(dim, 2 * dim, bias=False)
+        self.out = nn.Linear(dim, dim)
+
+    def forward(self, x: torch.Tensor, kv: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """x (..., Q, D), kv (..., Q, K, 2D), mask (..., Q, K) -> (..., Q, D); broadcasts leading dims."""
+        q = self.to_q(x).unflatten(-1, (self.heads, -1))  # (..., Q, H, Dh)
+        k, v = kv.unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (..., Q, K, H, Dh) each
+        logits = (q[..., None, :, :] * k).sum(-1) / math.sqrt(q.shape[-1])  # (..., Q, K, H)
+        logits = logits.masked_fill(~mask[..., None], torch.finfo(logits.dtype).min)
+        # Rows without any valid neighbour get zero output instead of a uniform average of padding.
+        attn = logits.softmax(dim=-2) * mask[..., None]  # (..., Q, K, H)
+        return self.out((attn[..., None] * v).sum(-3).flatten(-2))  # (..., Q, D)
+
+
+class EncoderLayer(nn.Module):
+    """Pre-LN query-centric self-attention over the k nearest scene tokens, then an MLP."""
+
+    def __init__(self, dim: int, heads: int) -> None:
+        super().__init__()
+        self.norm1, self.norm2 = nn.LayerNorm(dim), nn.LayerNorm(dim)
+        self.attn = RelativeAttention(dim, heads)
+        self.mlp = mlp(dim, 4 * dim, dim)
+
+    def forward(self, x: torch.Tensor, index: torch.Tensor, rel: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        h = self.norm1(x)  # (B, N, D)
+        kv = gather(self.attn.to_kv(h), index) + self.attn.to_rel(rel)  # (B, N, K, 2D)
+        x = x + self.attn(h, kv, mask)  # (B, N, D)
+        return x + self.mlp(self.norm2(x))  # (B, N, D)
+
+
+class SceneEncoder(nn.Module):
+    """Agent, polyline and traffic-light tokens from the current step, mixed by query-centric attention."""
+
+    def __init__(self, cfg: PlannerConfig) -> None:
+        super().__init__()
+        d = cfg.dim
+        self.knn = cfg.encoder_knn
+        self.agent_in = mlp(3, d, d)  # speed, length, width
+        self.agent_type = nn.Embedding(len(AGENT_TYPES), d)
+        self.controlled = nn.Embedding(2, d)
+        self.point_in = mlp(4, d, d)  # point (x, y) and direction of its segment, in the polyline frame
+        self.polyline_out = mlp(d, d, d)
+        self.map_type = nn.Embedding(len(MAP_TYPES), d)
+        self.light_state = nn.Embedding(len(TL_STATES), d)
+        self.kind = nn.Embedding(3, d)  # agent / polyline / light
+        self.rel = mlp(5, d, d)
+        self.layers = nn.ModuleList(EncoderLayer(d, cfg.heads) for _ in range(cfg.encoder_layers))
+        self.norm = nn.LayerNorm(d)
+
+    def polylines(self, points: torch.Tensor, valid: torch.Tensor) -> torch.Tensor:
+        """PointNet-style polyline tokens: points (B, M, W, 2), valid (B, M, W) -> (B, M, D)."""
+        seg = torch.diff(points, dim=-2, append=points[..., -1:, :] * 2 - points[..., -2:-1, :])  # (B, M, W, 2)
+        direction = seg / seg.norm(dim=-1, keepdim=True).clamp_min(1e-6)
+        h = self.point_in(torch.cat([points / POS_SCALE, direction], dim=-1))  # (B, M, W, D)
+        h = h.masked_fill(~valid[..., None], -math.inf).amax(dim=-2)  # (B, M, D)
+        h = torch.where(valid.any(-1, keepdim=True), h, torch.zeros_like(h))  # empty slots: no -inf
+        return self.polyline_out(h)  # (B, M, D)
+
+    def forward(self, ctx: SceneContext) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """-> tokens (B, N, D), poses (B, N, 3) in the scene frame, validity (B, N)."""
+        agent_feat = torch.cat([ctx.agent_speed[..., None] / SPEED_SCALE, ctx.agent_size / 5.0], dim=-1)
+        agents = (self.agent_in(agent_feat) + self.agent_type(ctx.agent_type)
+                  + self.controlled(ctx.agent_controlled.long()) + self.kind.weight[0])  # (B, A, D)
+        polylines = (self.polylines(ctx.map_points, ctx.map_valid) + self.map_type(ctx.map_type)
+                     + self.kind.weight[1])  # (B, M, D)
+        lights = self.light_state(ctx.tl_state) + self.kind.weight[2]  # (B, L, D)
+        x = torch.cat([agents, polylines, lights], dim=1)  # (B, N, D)
+        pose = torch.cat([ctx.agent_pose, ctx.map_pose, ctx.tl_pose], dim=1)  # (B, N, 3)
+        valid = torch.cat([ctx.agent_valid, ctx.map_valid.any(-1), ctx.tl_valid], dim=1)  # (B, N)
+        index, mask = nearest(pose[..., :2], pose[..., :2], valid, self.knn)  # (B, N, K)
+        rel = self.rel(relative_pose(pose, gather(pose, index)))  # (B, N, K, D), shared by all layers
+        for layer in self.layers:
+            x = layer(x, index, rel, mask)  # (B, N, D)
+        return self.norm(x), pose, valid
+
+
+class RoadMixer(nn.Module):
+    """MLP-Mixer over an agent's nearby road tokens, pooled into one dense road feature per agent."""
+
+    def __init__(self, tokens: int, dim: int, token_hidden: int, channel_hidden: int) -> None:
+        super().__init__()
+        self.tokens = tokens
+        self.norm1, self.norm2 = nn.LayerNorm(dim), nn.LayerNorm(dim)
+        self.token_mix = mlp(tokens, token_hidden, tokens)
+        self.channel_mix = mlp(dim, channel_hidden, dim)
+
+    def forward(self, x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """x (B, A, K, D) with mask (B, A, K), K <= tokens -> (B, A, D)."""
+        pad = self.tokens - x.shape[-2]
+        x = nn.functional.pad(x * mask[..., None], (0, 0, 0, pad))  # (B, A, tokens, D)
+        mask = nn.functional.pad(mask, (0, pad))  # (B, A, tokens)
+        x = x + self.token_mix(self.norm1(x).transpose(-1, -2)).transpose(-1, -2)  # (B, A, tokens, D)
+        x = x + self.channel_mix(self.norm2(x))  # (B, A, tokens, D)
+        weight = mask[..., None].float()
+        return (x * weight).sum(-2) / weight.sum(-2).clamp_min(1.0)  # (B, A, D)
+
+
+class DenoiserBlock(nn.Module):
+    """Attention (agent self-attention or cross-attention to the scene) and an MLP, each modulated
+    by AdaLN-Zero (shift, scale, gate from the conditioning; gates start at zero) or plain pre-LN."""
+
+    def __init__(self, dim: int, heads: int, adaln: bool) -> None:
+        super().__init__()
+        self.adaln = adaln
+        self.norm1 = nn.LayerNorm(dim, elementwise_affine=not adaln)
+        self.norm2 = nn.LayerNorm(dim, elementwise_affine=not adaln)
+        self.attn = RelativeAttention(dim, heads)
+        self.mlp = mlp(dim, 4 * dim, dim)
+        self.modulation = nn.Sequential(nn.SiLU(), nn.Linear(dim, 6 * dim)) if adaln else None
+
+    def forward(self, x: torch.Tensor, cond: torch.Tensor, mask: torch.Tensor, rel_kv: torch.Tensor | None,
+                scene_kv: torch.Tensor | None) -> torch.Tensor:
+        """x, cond (B, G, A, D); self-attention when scene_kv is None (rel_kv (B, 1, A, A, 2D)),
+        else cross-attention with the cached scene_kv (B, 1, A, K, 2D)."""
+        if self.modulation is not None:
+            shift1, scale1, gate1, shift2, scale2, gate2 = self.modulation(cond).chunk(6, dim=-1)  # (B, G, A, D)
+            h = modulate(self.norm1(x), shift1, scale1)  # (B, G, A, D)
+        else:
+            h = self.norm1(x)
+        kv = scene_kv if scene_kv is not None else self.attn.to_kv(h)[..., None, :, :] + rel_kv  # (B, G, A, K, 2D)
+        a = self.attn(h, kv, mask)  # (B, G, A, D)
+        if self.modulation is None:
+            x = x + a
+            return x + self.mlp(self.norm2(x))  # (B, G, A, D)
+        x = x + gate1 * a
+        return x + gate2 * self.mlp(modulate(self.norm2(x), shift2, scale2))  # (B, G, A, D)
+
+
+@dataclass
+class SceneEncoding:
+    """Everything the denoiser needs that does not depend on the noisy chunk: computed once per plan
+    and reused for all candidates and denoising steps. Batch dims are (B, 1) so G broadcasts."""
+
+    agent_tokens: torch.Tensor  # (B, 1, A, D) encoder output for each agent
+    agent_speed: torch.Tensor  # (B, 1, A) initial speed of the rollout in each agent's frame
+    road: torch.Tensor  # (B, 1, A, D) MLP-Mixer road feature
+    self_mask: torch.Tensor  # (B, 1, A, A)
+    cross_mask: torch.Tensor  # (B, 1, A, K)
+    rel_kv: list[torch.Tensor | None]  # per block: (B, 1, A, A, 2D) relative-pose keys/values (self blocks)
+    scene_kv: list[torch.Tensor | None]  # per block: (B, 1, A, K, 2D) cached keys/values (cross blocks)
+
+
+class Denoiser(nn.Module):
+    def __init__(self, cfg: PlannerConfig) -> None:
+        super().__init__()
+        d = cfg.dim
+        self.cfg = cfg
+        self.step_mlp = mlp(d, d, d)
+        self.traj_in = mlp(cfg.plan_steps * 7, d, d)
+        self.agent_in = nn.Linear(d, d)
+        self.rel_agent = mlp(5, d, d)
+        self.rel_scene = mlp(5, d, d)
+        self.mixer = RoadMixer(cfg.mixer_tokens, d, cfg.mixer_token_hidden, cfg.mixer_channel_hidden)
+        self.blocks = nn.ModuleList(DenoiserBlock(d, cfg.heads, cfg.adaln) for _ in range(2 * cfg.denoiser_rounds))
+        self.final_norm = nn.LayerNorm(d, elementwise_affine=not cfg.adaln)
+        self.final_modulation = nn.Sequential(nn.SiLU(), nn.Linear(d, 2 * d)) if cfg.adaln else None
+        self.out = nn.Linear(d, cfg.plan_steps * 2)
+
+    def prepare(self, ctx: SceneContext, tokens: torch.Tensor, pose: torch.Tensor,
+                valid: torch.Tensor) -> SceneEncoding:
+        a = ctx.agent_valid.shape[1]
+        agent_pose = ctx.agent_pose  # (B, A, 3)
+        self_rel = self.rel_agent(relative_pose(agent_pose, agent_pose[:, None].expand(-1, a, -1, -1)))  # (B,A,A,D)
+        self_mask = ctx.agent_valid[:, None, :].expand(-1, a, -1)  # (B, A, A)
+        index, cross_mask = nearest(agent_pose[..., :2], pose[..., :2], valid, self.cfg.cross_knn)  # (B, A, K)
+        near_tokens = gather(tokens, index)  # (B, A, K, D)
+        cross_rel = self.rel_scene(relative_pose(agent_pose, gather(pose, index)))  # (B, A, K, D)
+        # The mixer densifies the nearest *road* tokens (polylines only).
+        is_road = torch.zeros_like(valid)
+        is_road[:, a:a + ctx.map_valid.shape[1]] = True
+        road_index, road_mask = nearest(agent_pose[..., :2], pose[..., :2], valid & is_road, self.cfg.mixer_tokens)
+        road_rel = self.rel_scene(relative_pose(agent_pose, gather(pose, road_index)))  # (B, A, Km, D)
+        road = self.mixer(gather(tokens, road_index) + road_rel, road_mask)  # (B, A, D)
+        rel_kv: list[torch.Tensor | None] = []
+        scene_kv: list[torch.Tensor | None] = []
+        for i, block in enumerate(self.blocks):
+            if i % 2 == 0:  # agent self-attention
+                rel_kv.append(block.attn.to_rel(self_rel)[:, None])  # (B, 1, A, A, 2D)
+                scene_kv.append(None)
+            else:  # cross-attention to the scene: keys/values are fixed for the whole plan
+                rel_kv.append(None)
+                scene_kv.append((block.attn.to_kv(near_tokens) + block.attn.to_rel(cross_rel))[:, None])
+        return SceneEncoding(
+            agent_tokens=tokens[:, None, :a], agent_speed=ctx.agent_speed[:, None], road=road[:, None],
+            self_mask=self_mask[:, None], cross_mask=cross_mask[:, None], rel_kv=rel_kv, scene_kv=scene_kv)
+
+    def forward(self, enc: SceneEncoding, noisy: torch.Tensor, step: torch.Tensor,
+                normalizer: ControlNormalizer) -> torch.Tensor:
+        """noisy normalised controls (B, G, A, T, 2), step (B, G) in 1..K -> clean chunk (B, G, A, T, 2)."""
+        start = torch.zeros(noisy.shape[:3] + (4,), dtype=noisy.dtype, device=noisy.device)  # (B, G, A, 4)
+        start[..., 3] = enc.agent_speed
+        states = rollout(start, normalizer.denormalize(noisy), self.cfg.dt)  # (B, G, A, T, 4) own frame
+        feats = torch.cat([states[..., :2] / POS_SCALE, torch.cos(states[..., 2:3]), torch.sin(states[..., 2:3]),
+                           states[..., 3:] / SPEED_SCALE, noisy], dim=-1)  # (B, G, A, T, 7)
+        t_emb = self.step_mlp(step_embedding(step, self.cfg.dim))[..., None, :]  # (B, G, 1, D)
+        x = self.traj_in(feats.flatten(-2)) + self.agent_in(enc.agent_tokens)  # (B, G, A, D)
+        if self.cfg.adaln:
+            cond = t_emb + enc.road  # (B, G, A, D)
+        else:  # ablation: the step enters the tokens; the road only through cross-attention
+            x = x + t_emb
+            cond = t_emb  # unused by un-modulated blocks
+        for block, rel_kv, scene_kv in zip(self.blocks, enc.rel_kv, enc.scene_kv, strict=True):
+            mask = enc.self_mask if scene_kv is None else enc.cross_mask
+            x = block(x, cond, mask, rel_kv, scene_kv)  # (B, G, A, D)
+        h = self.final_norm(x)
+        if self.final_modulation is not None:
+            shift, scale = self.final_modulation(cond).chunk(2, dim=-1)
+            h = modulate(h, shift, scale)  # (B, G, A, D)
+        return self.out(h).unflatten(-1, (-1, 2))  # (B, G, A, T, 2)
+
+
+class PlannerModel(nn.Module):
+    """Scene encoder + denoiser. ``forward`` is the training path (encode and denoise once);
+    planning calls `encode` once and `denoise` K times."""
+
+    def __init__(self, cfg: PlannerConfig, normalizer: ControlNormalizer | None = None) -> None:
+        super().__init__()
+        self.cfg = cfg
+        self.encoder = SceneEncoder(cfg)
+        self.denoiser = Denoiser(cfg)
+        self.normalizer = normalizer if normalizer is not None else ControlNormalizer()
+        self.initialize_weights()
+
+    def initialize_weights(self) -> None:
+        def basic(module: nn.Module) -> None:
+            if isinstance(module, nn.Linear):
+                nn.init.xavier_uniform_(module.weight)
+                if module.bias is not None:
+                    nn.init.zeros_(module.bias)
+            elif isinstance(module, nn.Embedding):
+                nn.init.normal_(module.weight, std=0.02)
+
+        self.apply(basic)
+        # AdaLN-Zero: every residual branch starts closed, so each block starts as the identity.
+        for block in self.denoiser.blocks:
+            if block.modulation is not None:
+                nn.init.zeros_(block.modulation[-1].weight)
+                nn.init.zeros_(block.modulation[-1].bias)
+        if self.denoiser.final_modulation is not None:
+            nn.init.zeros_(self.denoiser.final_modulation[-1].weight)
+            nn.init.zeros_(self.denoiser.final_modulation[-1].bias)
+        # Zero output layer: an untrained model predicts the mean controls.
+        nn.init.zeros_(self.denoiser.out.weight)
+        nn.init.zeros_(self.denoiser.out.bias)
+
+    def encode(self, ctx: SceneContext) -> SceneEncoding:
+        tokens, pose, valid = self.encoder(ctx)  # (B, N, D), (B, N, 3), (B, N)
+        return self.denoiser.prepare(ctx, tokens, pose, valid)
+
+    def denoise(self, enc: SceneEncoding, noisy: torch.Tensor, step: torch.Tensor) -> torch.Tensor:
+        """(B, G, A, T, 2) noisy, (B, G) steps -> (B, G, A, T, 2) predicted clean normalised chunk."""
+        return self.denoiser(enc, noisy, step, self.normalizer)
+
+    def forward(self, ctx: SceneContext, noisy: torch.Tensor, step: torch.Tensor) -> torch.Tensor:
+        return self.denoise(self.encode(ctx), noisy, step)

@@ -1,0 +1,82 @@
+"""`Planner`: the planning API that post-training and the co-simulation call."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+from scorp_sumo.dynamics import ControlNormalizer, rollout
+from scorp_sumo.planner.checkpoint import CheckpointError, load_checkpoint
+from scorp_sumo.planner.diffusion import Diffusion
+from scorp_sumo.planner.model import PlannerModel, SceneEncoding
+from scorp_sumo.planner.presets import PlannerConfig
+from scorp_sumo.scene import SceneContext
+
+
+@dataclass
+class PlanOutput:
+    controls: torch.Tensor  # (B, G, A, T_p, 2) acceleration, yaw rate (physical units)
+    states: torch.Tensor  # (B, G, A, T_p, 4) x, y, heading, speed in the scene frame after each step
+    chain: torch.Tensor | None = None  # (B, G, K+1, A, T_p, 2) normalised u^K..u^0
+    log_probs: torch.Tensor | None = None  # (B, G, K, A) log p(chain[j+1] | chain[j])
+    step_weights: torch.Tensor | None = None  # (K,) γ_denoise^(k-1) per transition, chain order
+
+
+class Planner(nn.Module):
+    def __init__(self, config: PlannerConfig, model: PlannerModel | None = None,
+                 normalizer: ControlNormalizer | None = None) -> None:
+        super().__init__()
+        self.config = config
+        if model is None:
+            model = PlannerModel(config, normalizer)
+        elif normalizer is not None:
+            model.normalizer = normalizer
+        self.model = model
+        self.diffusion = Diffusion(config.diffusion_steps, config.alpha_bar_min, config.first_noise,
+                                   config.denoise_gamma)
+
+    @property
+    def normalizer(self) -> ControlNormalizer:
+        return self.model.normalizer
+
+    @classmethod
+    def from_checkpoint(cls, path: str | os.PathLike[str], expect: PlannerConfig | None = None,
+                        map_location: str | torch.device = "cpu") -> Planner:
+        data = load_checkpoint(path, expect, map_location)
+        planner = cls(data["config"], normalizer=ControlNormalizer.from_dict(data["normalizer"]))
+        try:
+            planner.model.load_state_dict(data["model"])
+        except RuntimeError as err:
+            first = str(err).splitlines()[0]
+            raise CheckpointError(f"{path}: weights do not fit the planner ({first})") from None
+        return planner.eval()
+
+    def _denoise(self, enc: SceneEncoding):
+        return lambda noisy, step: self.model.denoise(enc, noisy, step)
+
+    def _shape(self, context: SceneContext, candidates: int) -> tuple[int, ...]:
+        b, a = context.agent_valid.shape
+        return (b, candidates, a, self.config.plan_steps, 2)
+
+    @torch.no_grad()
+    def plan(self, context: SceneContext, num_candidates: int = 1, generator: torch.Generator | None = None,
+             return_chain: bool = False, sample_sigma_min: float | None = None) -> PlanOutput:
+        """Sample ``num_candidates`` joint plans per scene; the scene is encoded once for all of them."""
+        device = context.agent_pose.device
+        enc = self.model.encode(context)
+        sigma = self.config.sample_sigma_min if sample_sigma_min is None else sample_sigma_min
+        clean, chain, log_probs = self.diffusion.sample(
+            self._denoise(enc), self._shape(context, num_candidates), generator, device, sigma,
+            self.config.logprob_sigma_min, return_chain)
+        controls = self.normalizer.denormalize(clean)  # (B, G, A, T, 2)
+        states = rollout(context.state[:, None].expand(-1, num_candidates, -1, -1), controls, self.config.dt)
+        weights = self.diffusion.step_weights(device) if return_chain else None
+        return PlanOutput(controls, states, chain, log_probs, weights)
+
+    def chain_log_prob(self, context: SceneContext, chain: torch.Tensor) -> torch.Tensor:
+        """Log-likelihood (B, G, K, A) of chains (B, G, K+1, A, T_p, 2) under the current weights, with grad."""
+        enc = self.model.encode(context)
+        return self.diffusion.chain_log_prob(self._denoise(enc), chain, self.config.logprob_sigma_min)

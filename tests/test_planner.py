@@ -1,0 +1,142 @@
+"""Planner model, diffusion and the planning API on a tiny config."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+import torch
+
+from scorp_sumo.dynamics import ControlNormalizer, rollout
+from scorp_sumo.planner import PRESETS, Diffusion, Planner, PlannerConfig, get_preset
+from scorp_sumo.planner.diffusion import log_snr_alpha_bar
+from scorp_sumo.planner.model import PlannerModel
+from scorp_sumo.train import SyntheticSceneDataset
+
+TINY = get_preset("small", name="tiny", num_agents=4, num_polylines=24, num_points=10, num_lights=2, plan_steps=20,
+                  dim=32, heads=2, encoder_layers=1, encoder_knn=12, denoiser_rounds=1, cross_knn=12,
+                  mixer_tokens=8, mixer_token_hidden=16, mixer_channel_hidden=32)
+
+
+@pytest.fixture(autouse=True, scope="module")
+def one_thread():
+    """One intra-op thread: on a shared 2-core machine, OpenMP spin-waiting makes 2 threads ~10x slower."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)
+
+
+@pytest.fixture(scope="module")
+def context():
+    return SyntheticSceneDataset(TINY, 2, 1, seed=3)[0]
+
+
+def perturbed(config: PlannerConfig = TINY) -> Planner:
+    """A planner whose zero-initialised layers are perturbed, so outputs depend on the inputs."""
+    torch.manual_seed(0)
+    planner = Planner(config, normalizer=ControlNormalizer(torch.tensor([0.1, 0.0]), torch.tensor([1.0, 0.2])))
+    with torch.no_grad():
+        for p in planner.parameters():
+            p.add_(torch.randn_like(p) * 0.05)
+    return planner.eval()
+
+
+def test_presets_validate() -> None:
+    paper = PRESETS["paper"]
+    assert (paper.num_agents, paper.num_polylines, paper.num_points, paper.num_lights) == (32, 256, 30, 16)
+    assert (paper.plan_steps, paper.exec_steps, paper.dim, paper.encoder_layers, paper.denoiser_rounds) == (80, 10, 256,
+                                                                                                          6, 3)
+    assert (paper.mixer_token_hidden, paper.mixer_channel_hidden, paper.diffusion_steps) == (64, 128, 20)
+    with pytest.raises(ValueError, match="multiple of heads"):
+        dataclasses.replace(paper, heads=7)
+    with pytest.raises(ValueError, match="exec_steps"):
+        dataclasses.replace(paper, exec_steps=81)
+    assert PlannerConfig.from_dict(paper.to_dict()) == paper
+
+
+def test_schedule_ends_and_posterior() -> None:
+    ab = log_snr_alpha_bar(20, 1e-9, 0.0031)
+    assert ab[0] == 1 and ab[1] == pytest.approx(1 - 0.0031) and ab[20] == pytest.approx(1e-9)
+    assert (ab[1:] < ab[:-1]).all()
+    d = Diffusion()
+    # The posterior of exact x0 and its own noising is consistent: mean interpolates, k=1 is deterministic.
+    assert d.posterior_var[1] == 0 and (d.posterior_var[2:] > 0).all()
+    w = d.step_weights()
+    assert w[-1] == 1 and w[0] == pytest.approx(0.9 ** 19)
+
+
+def test_zero_init_gates_and_ablation(context) -> None:
+    model = PlannerModel(TINY)
+    for block in model.denoiser.blocks:
+        assert torch.all(block.modulation[-1].weight == 0)
+    noisy = torch.randn(2, 3, 4, 20, 2)
+    step = torch.full((2, 3), 5)
+    assert torch.all(model(context, noisy, step) == 0)  # untrained: the mean controls
+    off = PlannerModel(dataclasses.replace(TINY, adaln=False))
+    assert all(b.modulation is None for b in off.denoiser.blocks)
+    assert off(context, noisy, step).shape == (2, 3, 4, 20, 2)
+
+
+def test_plan_shapes_reproducible_and_log_probs(context) -> None:
+    planner = perturbed()
+    out = planner.plan(context, num_candidates=3, generator=torch.Generator().manual_seed(7), return_chain=True,
+                       sample_sigma_min=0.2)
+    b, g, a, t, k = 2, 3, 4, TINY.plan_steps, TINY.diffusion_steps
+    assert out.controls.shape == (b, g, a, t, 2) and out.states.shape == (b, g, a, t, 4)
+    assert out.chain.shape == (b, g, k + 1, a, t, 2) and out.log_probs.shape == (b, g, k, a)
+    assert out.step_weights.shape == (k,)
+    torch.testing.assert_close(planner.normalizer.denormalize(out.chain[:, :, -1]), out.controls)
+    torch.testing.assert_close(out.states, rollout(context.state[:, None].expand(-1, g, -1, -1), out.controls))
+    again = planner.plan(context, num_candidates=3, generator=torch.Generator().manual_seed(7), return_chain=True,
+                         sample_sigma_min=0.2)
+    assert torch.equal(again.chain, out.chain) and torch.equal(again.controls, out.controls)
+    other = planner.plan(context, num_candidates=3, generator=torch.Generator().manual_seed(8))
+    assert not torch.equal(other.controls, out.controls)
+    # The candidates differ from one another.
+    assert not torch.allclose(out.controls[:, 0], out.controls[:, 1])
+
+    # Log-likelihoods: the same numbers as torch.distributions.Normal, and chain_log_prob agrees.
+    enc = planner.model.encode(context)
+    j = 4
+    step = torch.full((b, g), k - j)
+    with torch.no_grad():
+        mean, std = planner.diffusion.posterior(planner.model.denoise(enc, out.chain[:, :, j], step),
+                                                out.chain[:, :, j], step)
+    sigma = std.clamp_min(TINY.logprob_sigma_min).expand_as(mean)
+    expected = torch.distributions.Normal(mean, sigma).log_prob(out.chain[:, :, j + 1]).sum((-1, -2))
+    torch.testing.assert_close(out.log_probs[:, :, j], expected, rtol=1e-5, atol=1e-3)
+    recomputed = planner.chain_log_prob(context, out.chain)
+    assert recomputed.requires_grad and recomputed.shape == (b, g, k, a)
+    torch.testing.assert_close(recomputed.detach(), out.log_probs, rtol=1e-5, atol=1e-3)
+
+
+def test_scene_frame_invariance(context) -> None:
+    """Query-centric: moving the whole scene frame leaves the planned controls unchanged."""
+    planner = perturbed()
+    angle, shift = 0.7, torch.tensor([12.0, -5.0])
+    c, s = torch.cos(torch.tensor(angle)), torch.sin(torch.tensor(angle))
+    rot = torch.stack([torch.stack([c, -s]), torch.stack([s, c])])
+
+    def move(pose: torch.Tensor) -> torch.Tensor:
+        return torch.cat([pose[..., :2] @ rot.T + shift, pose[..., 2:] + angle], dim=-1)
+
+    moved = dataclasses.replace(context, agent_pose=move(context.agent_pose), map_pose=move(context.map_pose),
+                                tl_pose=move(context.tl_pose), target_pose=move(context.target_pose))
+    a = planner.plan(context, 2, torch.Generator().manual_seed(1)).controls
+    b = planner.plan(moved, 2, torch.Generator().manual_seed(1)).controls
+    torch.testing.assert_close(a, b, atol=2e-4, rtol=1e-4)
+
+
+def test_checkpoint_roundtrip(tmp_path, context) -> None:
+    from scorp_sumo.planner import save_checkpoint
+
+    planner = perturbed()
+    path = tmp_path / "p.pt"
+    save_checkpoint(path, {"config": TINY.to_dict(), "model": planner.model.state_dict(),
+                           "normalizer": planner.normalizer.to_dict(), "step": 0})
+    loaded = Planner.from_checkpoint(path)
+    assert loaded.config == TINY
+    gen = torch.Generator().manual_seed(2)
+    first = planner.plan(context, 2, gen).controls
+    torch.testing.assert_close(loaded.plan(context, 2, torch.Generator().manual_seed(2)).controls, first)
