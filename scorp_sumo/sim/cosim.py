@@ -4,7 +4,7 @@ libsumo runs ONE simulation per process (a second `start` silently discards the 
 `CoSim` owns the process's simulation; parallel work goes through `scorp_sumo.sim.workers`.
 
 Time: SUMO time t holds log step round(t / dt). Every step, in order: CAVs are placed at their
-planned pose for the end of the step (moveToXY, exact position, route-edge hint, SUMO's own speed
+planned pose for the end of the step (moveToXY, exact position kept on route lanes, SUMO's own speed
 and lane-change logic off), logged signal states are applied while the log lasts, SUMO steps, and
 the new state is read back with plain getters.
 """
@@ -26,10 +26,12 @@ from scorp_sumo.bundle import Bundle, load_bundle
 from scorp_sumo.dynamics import rollout
 from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import AGENT_TYPES, AgentArrays
-from scorp_sumo.sim.poses import from_sumo, heading_to_sumo_angle
+from scorp_sumo.sim.poses import from_sumo, to_sumo
 
 # moveToXY keepRoute bits: 1 keep the route, 2 exact position (may leave the lane), 4 map onto route
-# lanes only. 7 places CAVs exactly while their route stays theirs, also inside junctions.
+# lanes only. With 2 alone, a CAV inside a junction can be mapped onto another approach's internal
+# lane and get its route rewritten (edge/lane hints did not prevent it there); 7 places CAVs exactly
+# while the lane they count on stays one of their route, so followers and foes keep seeing them.
 _KEEP_ROUTE = 7
 _VCLASS_KIND = {"pedestrian": 1, "bicycle": 2}
 _WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")
@@ -153,13 +155,13 @@ class CoSim:
         self.source, self.config = source, config
         self.net = sumolib.net.readNet(str(source.net), withInternal=True)
         self.roadmap = RoadMap.from_net(self.net)
-        self._route_lanes: dict[str, tuple[tuple[str, ...], _RouteLanes]] = {}
         self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
         self._log_dir.mkdir(parents=True, exist_ok=True)
         self._state_file = str(self._log_dir / f"branch-{os.getpid()}.xml")
         self._sizes: dict[str, tuple[float, float, int]] = {}
         self._running = False
         self.cav_ids: tuple[str, ...] = ()
+        self._cav_length = np.zeros(0)
         self._cav_lost: set[str] = set()
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
 
@@ -229,38 +231,44 @@ class CoSim:
 
     def snapshot(self) -> Snapshot:
         """Every agent in the area: CAVs, SUMO vehicles near them, and the log's replayed agents."""
-        order = libsumo.vehicle.getIDList()
-        vids = set(order)
-        rows: list[tuple] = []
-        for vid in self.cav_ids:
-            if vid in vids and vid not in self._cav_lost:
-                rows.append((vid, *self._vehicle_pose(vid), True, 0))
-            else:
-                length, width, kind = self._sizes.get(vid, (4.5, 1.9, 0))
-                rows.append((vid, 0.0, 0.0, 0.0, 0.0, length, width, kind, False, 0))
-        cav_xy = np.array([(r[1], r[2]) for r in rows if r[8]]).reshape(-1, 2)
+        present = libsumo.vehicle.getIDList()
+        gone = self._cav_lost | (set(self.cav_ids) - set(present))
         cavs = set(self.cav_ids)
-        others = [v for v in order if v not in cavs]
-        for vid in others:
-            x, y, h, v, length, width, kind = self._vehicle_pose(vid)
-            if _near(x, y, cav_xy, self.config.area_radius_m):
-                rows.append((vid, x, y, h, v, length, width, kind, True, 1))
-        rows += [r for r in self._replay_rows() if _near(r[1], r[2], cav_xy, self.config.area_radius_m)]
-        cols = list(zip(*rows, strict=True))
-        n_cav = len(self.cav_ids)
+        # CAV rows first (kept when lost, invalid), then every other SUMO vehicle; one getter pass.
+        ids = [*self.cav_ids, *(v for v in present if v not in cavs)]
+        live = [v not in gone for v in ids]
+        raw = np.array([(*libsumo.vehicle.getPosition(v), libsumo.vehicle.getAngle(v), libsumo.vehicle.getSpeed(v),
+                         *self._size(v)) if ok else (0.0, 0.0, 0.0, 0.0, *self._sizes.get(v, (4.5, 1.9, 0)))
+                        for v, ok in zip(ids, live, strict=True)], np.float64).reshape(-1, 7)
+        x, y, heading = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
+        valid = np.array(live, bool)
+        n_cav, n_sumo = len(self.cav_ids), len(ids) - len(self.cav_ids)
+        replay = self._replay_rows()
+        if replay:
+            rx, ry, rh, rv, rl, rw, rk = (np.array(c) for c in zip(*(r[1:8] for r in replay), strict=True))
+            ids += [r[0] for r in replay]
+            x, y, heading = np.r_[x, rx], np.r_[y, ry], np.r_[heading, rh]
+            raw = np.r_[raw, np.stack([rx, ry, rh, rv, rl, rw, rk], axis=1)]
+            valid = np.r_[valid, np.ones(len(replay), bool)]
+        source = np.r_[np.zeros(n_cav, np.int8), np.ones(n_sumo, np.int8), np.full(len(replay), 2, np.int8)]
+        # Keep the CAVs and whoever is within the area radius of a valid CAV.
+        anchors = np.stack([x[:n_cav][valid[:n_cav]], y[:n_cav][valid[:n_cav]]], axis=1)
+        keep = np.arange(len(ids)) < n_cav
+        if anchors.size and len(ids) > n_cav:
+            d = np.hypot(x[n_cav:, None] - anchors[:, 0], y[n_cav:, None] - anchors[:, 1]).min(axis=1)
+            keep[n_cav:] = d <= self.config.area_radius_m
+        rows = np.flatnonzero(keep)
         agents = AgentArrays(
-            x=np.array(cols[1], np.float64), y=np.array(cols[2], np.float64), heading=np.array(cols[3], np.float64),
-            speed=np.array(cols[4], np.float64), length=np.array(cols[5], np.float64),
-            width=np.array(cols[6], np.float64), kind=np.array(cols[7], np.int64),
-            controlled=np.arange(len(rows)) < n_cav, valid=np.array(cols[8], bool))
+            x=x[rows], y=y[rows], heading=heading[rows], speed=raw[rows, 3], length=raw[rows, 4],
+            width=raw[rows, 5], kind=raw[rows, 6].astype(np.int64), controlled=rows < n_cav, valid=valid[rows])
         tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
-        return Snapshot(self.time, tuple(cols[0]), agents, np.array(cols[9], np.int8), tls)
+        return Snapshot(self.time, tuple(ids[i] for i in rows), agents, source[rows], tls)
 
-    def _vehicle_pose(self, vid: str) -> tuple[float, float, float, float, float, float, int]:
-        length, width, kind = self._size(vid)
+    def _vehicle_pose(self, vid: str) -> tuple[float, float, float]:
+        """Box centre and heading of one SUMO vehicle."""
         fx, fy = libsumo.vehicle.getPosition(vid)
-        x, y, h = from_sumo(fx, fy, libsumo.vehicle.getAngle(vid), length)
-        return float(x), float(y), float(h), libsumo.vehicle.getSpeed(vid), length, width, kind
+        x, y, h = from_sumo(fx, fy, libsumo.vehicle.getAngle(vid), self._size(vid)[0])
+        return float(x), float(y), float(h)
 
     def _replay_rows(self) -> list[tuple]:
         """Agents the log replays (pedestrians, cyclists, parked and unroutable vehicles) at this step."""
@@ -319,14 +327,7 @@ class CoSim:
                 libsumo.vehicle.setSpeedMode(vid, 0)
                 libsumo.vehicle.setLaneChangeMode(vid, 0)
                 self._size(vid)
-
-    def _lanes_of(self, vid: str) -> _RouteLanes:
-        route = libsumo.vehicle.getRoute(vid)
-        cached = self._route_lanes.get(vid)
-        if cached is None or cached[0] != route:
-            cached = (route, _RouteLanes(self.net, route))
-            self._route_lanes[vid] = cached
-        return cached[1]
+        self._cav_length = np.array([self._sizes.get(v, (4.5,))[0] for v in self.cav_ids])
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
@@ -337,25 +338,23 @@ class CoSim:
     # --- stepping -------------------------------------------------------------------------------
 
     def step(self, cav_states: np.ndarray | None = None) -> None:
-        """One step: place each valid CAV at its pose for the end of the step, (A, 4), then step SUMO."""
+        """One step: place each valid CAV at its pose for the end of the step, (A, 4), then step SUMO.
+
+        The speed column is not sent: after moveToXY SUMO reports the implied speed (distance / dt),
+        which is what followers react to.
+        """
         if cav_states is not None:
-            present = set(libsumo.vehicle.getIDList())
-            length = [self._sizes[v][0] for v in self.cav_ids]
-            for a, vid in enumerate(self.cav_ids):
-                if vid in self._cav_lost or vid not in present:
-                    continue
-                x, y, h, v = (float(c) for c in cav_states[a])
-                fx, fy = x + 0.5 * length[a] * math.cos(h), y + 0.5 * length[a] * math.sin(h)
-                # The route lane nearest the planned pose as a hint keeps junction mapping from putting the
-                # CAV on another approach's internal lane and rewriting its route.
-                edge, lane = self._lanes_of(vid).nearest(fx, fy)
-                libsumo.vehicle.moveToXY(vid, edge, lane, fx, fy, float(heading_to_sumo_angle(h)), _KEEP_ROUTE,
-                                         self.config.match_threshold_m)
-                libsumo.vehicle.setSpeed(vid, max(v, 0.0))
+            states = np.asarray(cav_states, np.float64)
+            fx, fy, angle = to_sumo(states[:, 0], states[:, 1], states[:, 2], self._cav_length)
+            threshold = self.config.match_threshold_m
+            for vid, x, y, a in zip(self.cav_ids, fx.tolist(), fy.tolist(), angle.tolist(), strict=True):
+                if vid not in self._cav_lost:
+                    libsumo.vehicle.moveToXY(vid, "", -1, x, y, a, _KEEP_ROUTE, threshold)
         self._guard(libsumo.simulationStep)
         self._apply_log()
-        present = set(libsumo.vehicle.getIDList())
-        self._cav_lost |= {v for v in self.cav_ids if v not in present}
+        arrived = libsumo.simulation.getArrivedIDList()
+        if arrived:
+            self._cav_lost |= set(arrived) & set(self.cav_ids)
 
     def execute(self, cav_states: np.ndarray) -> list[Snapshot]:
         """Follow planned CAV states (A, T, 4) for T steps; the snapshot after each step."""
@@ -457,56 +456,6 @@ class CoSim:
                     valid[a, k] = True
         self._load(set())
         return out, valid
-
-
-class _RouteLanes:
-    """Segments of every lane a route can use (its edges' lanes and the junction lanes between them)."""
-
-    def __init__(self, net: sumolib.net.Net, route: tuple[str, ...]) -> None:
-        lanes = []
-        for i, edge_id in enumerate(route):
-            edge = net.getEdge(edge_id)
-            lanes += edge.getLanes()
-            if i + 1 < len(route):
-                for con in edge.getConnections(net.getEdge(route[i + 1])):
-                    if con.getViaLaneID():
-                        lanes.append(net.getLane(con.getViaLaneID()))
-        starts, ends, owner = [], [], []
-        self.names: list[tuple[str, int]] = []
-        for lane in lanes:
-            shape = np.asarray(lane.getShape(), np.float64)[:, :2]
-            if len(shape) < 2:
-                continue
-            starts.append(shape[:-1])
-            ends.append(shape[1:])
-            owner.append(np.full(len(shape) - 1, len(self.names)))
-            self.names.append(self._hint(lane))
-        self.a = np.concatenate(starts) if starts else np.zeros((0, 2))
-        self.d = (np.concatenate(ends) if ends else np.zeros((0, 2))) - self.a
-        self.len2 = np.maximum(np.einsum("ij,ij->i", self.d, self.d), 1e-12)
-        self.owner = np.concatenate(owner) if owner else np.zeros(0, np.int64)
-
-    @staticmethod
-    def _hint(lane) -> tuple[str, int]:
-        """moveToXY hint for a lane; a junction-internal lane hints the route edge it leads to."""
-        edge = lane.getEdge()
-        if edge.getFunction() != "internal":
-            return edge.getID(), lane.getIndex()
-        out = lane.getOutgoing()[0].getToLane() if lane.getOutgoing() else None
-        return (out.getEdge().getID(), out.getIndex()) if out is not None else ("", -1)
-
-    def nearest(self, x: float, y: float) -> tuple[str, int]:
-        """(edge id, lane index) of the route lane nearest to (x, y); ('', -1) for an empty route."""
-        if not len(self.owner):
-            return "", -1
-        p = np.array([x, y]) - self.a
-        t = np.clip(np.einsum("ij,ij->i", p, self.d) / self.len2, 0.0, 1.0)
-        gap = p - t[:, None] * self.d
-        return self.names[int(self.owner[np.argmin(np.einsum("ij,ij->i", gap, gap))])]
-
-
-def _near(x: float, y: float, anchors: np.ndarray, radius: float) -> bool:
-    return bool(anchors.size) and bool(np.min(np.hypot(anchors[:, 0] - x, anchors[:, 1] - y)) <= radius)
 
 
 def _stack_branches(rows: list[list[Snapshot]], a_count: int) -> BranchResult:
