@@ -267,3 +267,115 @@ def test_synthetic_scenarios_build_faithfully(name, tmp_path):
     assert rep["topology_pct"] >= 99.0 and rep["dropped_lanes_pct"] <= 1.0
     assert rep["shape_gap_m"]["p90"] <= 0.1 and rep["shape_gap_m"]["max"] <= 1.0
     assert rep["sumo_load_errors"] == 0
+
+
+@pytest.fixture(scope="module")
+def four_way(tmp_path_factory):
+    s = read_scenario(SYNTHETIC / "four_way.tfrecord")
+    return s, build_network(s, tmp_path_factory.mktemp("four_way") / "net")
+
+
+def _crossing_through_lanes(s: Scenario) -> tuple[int, int, np.ndarray]:
+    """Two junction lanes of the four-way that go straight across each other, and their crossing point."""
+    import shapely
+
+    def straight(lane: Lane) -> bool:
+        d0, d1 = lane.polyline[1, :2] - lane.polyline[0, :2], lane.polyline[-1, :2] - lane.polyline[-2, :2]
+        sin = abs(d0[0] * d1[1] - d0[1] * d1[0]) / (np.hypot(*d0) * np.hypot(*d1))
+        return bool(lane.entry_lanes and lane.exit_lanes) and sin < 0.1
+
+    signalised = set(s.signals.lane_ids.tolist())
+    inside = [lane for lane in s.lanes.values() if lane.id in signalised and straight(lane)]
+    for a in inside:
+        for b in inside:
+            hit = shapely.LineString(a.polyline[:, :2]).intersection(shapely.LineString(b.polyline[:, :2]))
+            if a.id < b.id and isinstance(hit, shapely.Point):
+                return a.id, b.id, np.array([hit.x, hit.y])
+    raise AssertionError("no crossing through lanes")
+
+
+def test_four_way_crossing_vehicles_never_share_the_conflict_area(four_way):
+    s, result = four_way
+    a, b, crossing = _crossing_through_lanes(s)
+    tls = result.signal_links[a][0]
+    routes = {}
+    for name, lid in (("a", a), ("b", b)):
+        lane = s.lanes[lid]
+        approach, exit_ = result.lane_to_sumo[lane.entry_lanes[0]][-1], result.lane_to_sumo[lane.exit_lanes[0]][0]
+        routes[name] = ([approach[0], exit_[0]], approach[1])
+
+    def setup(ts):
+        # Lights off: the junction's own right of way decides who goes first.
+        ts.trafficlight.setProgram(tls, "off")
+        for name, (route, lane_index) in routes.items():
+            ts.route.add(name, route)
+            ts.vehicle.add(name, name, departPos="0", departLane=str(lane_index), departSpeed="10")
+            ts.vehicle.setSpeedMode(name, 31)
+
+    def probe(ts):
+        ids = ts.vehicle.getIDList()
+        near = {v: np.hypot(*(np.array(ts.vehicle.getPosition(v)) - crossing)) for v in ids}
+        return near, {v: ts.vehicle.getSpeed(v) for v in ids}, len(ts.simulation.getCollisions())
+
+    trace = _libsumo_run(result.net_path, setup, 300, probe)
+    both = [t for t in trace if len(t[0]) == 2]
+    assert both, "both vehicles drive through the junction"
+    # Never both within 3 m of the crossing point at the same step.
+    assert not any(all(d < 3.0 for d in near.values()) for near, _, _ in both)
+    # One of them yields: on its straight approach it drops below 60 % of the speed it had reached.
+    def slowed(v: str) -> bool:
+        speeds = [sp[v] for near, sp, _ in both if near[v] > 3.0 and v in sp]
+        peak = np.maximum.accumulate(speeds)
+        return bool(np.any(np.array(speeds) < 0.6 * peak))
+
+    assert slowed("a") or slowed("b")
+    assert not any(c for _, _, c in trace)
+    assert trace[-1][0] == {}  # both got through and left
+
+
+def test_four_way_red_signal_stops_a_vehicle_at_the_stop_line(four_way):
+    s, result = four_way
+    lid = int(s.signals.lane_ids[0])
+    tls, _ = result.signal_links[lid]
+    lane = s.lanes[lid]
+    approach_edge, approach_lane = result.lane_to_sumo[lane.entry_lanes[0]][-1]
+    exit_edge = result.lane_to_sumo[lane.exit_lanes[0]][0][0]
+    net = sumolib.net.readNet(str(result.net_path))
+    length = net.getEdge(approach_edge).getLength()
+
+    def setup(ts):
+        ts.route.add("r", [approach_edge, exit_edge])
+        ts.vehicle.add("v", "r", departPos="0", departLane=str(approach_lane), departSpeed="10")
+        ts.trafficlight.setRedYellowGreenState(tls, "r" * result.tls_link_counts[tls])
+
+    trace = _libsumo_run(result.net_path, setup, 400, lambda ts: (ts.vehicle.getRoadID("v"),
+                                                                   ts.vehicle.getLanePosition("v"),
+                                                                   ts.vehicle.getSpeed("v")))
+    road, pos, speed = trace[-1]
+    assert road == approach_edge and speed < 0.1
+    assert length - 6.0 < pos <= length  # front bumper just before the stop line (the end of the approach)
+
+
+def test_highway_vehicles_change_lanes(tmp_path):
+    s = read_scenario(SYNTHETIC / "highway_merge.tfrecord")
+    result = build_network(s, tmp_path / "net")
+    net = sumolib.net.readNet(str(result.net_path))
+    # The mainline from its start to its end, along the multi-lane edges.
+    route = [net.getEdge(result.lane_to_sumo[1][0][0])]
+    while route[-1].getOutgoing():
+        route.append(next(iter(route[-1].getOutgoing())))
+    assert len(route[0].getLanes()) >= 2
+
+    def setup(ts):
+        ts.route.add("r", [e.getID() for e in route])
+        ts.vehicletype.copy("DEFAULT_VEHTYPE", "slow")
+        ts.vehicletype.setMaxSpeed("slow", 8.0)
+        ts.vehicle.add("slow", "r", typeID="slow", departPos="60", departLane="0", departSpeed="8")
+        ts.vehicle.add("fast", "r", departPos="0", departLane="0", departSpeed="20")
+
+    def probe(ts):
+        return ts.vehicle.getLaneIndex("fast") if "fast" in ts.vehicle.getIDList() else None
+
+    lanes = [x for x in _libsumo_run(result.net_path, setup, 200, probe) if x is not None]
+    # Nobody tells it to: SUMO's own lane-change model takes the fast car past the slow one.
+    assert lanes[0] == 0 and any(x > 0 for x in lanes)
