@@ -37,8 +37,12 @@ def constant_velocity(state: np.ndarray, steps: int, dt: float = 0.1) -> np.ndar
     return np.stack([x, y, np.repeat(state[:, None, 2], steps, 1), np.repeat(state[:, None, 3], steps, 1)], -1)
 
 
-def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float]) -> list[tuple]:
-    """What a hand-written libsumo loop does per step: move the CAVs, step, read every vehicle."""
+def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], signals: dict[str, str]
+              ) -> list[tuple]:
+    """What a hand-written libsumo loop does per step: move the CAVs, set the logged signals, step, read
+    every vehicle."""
+    for tls, state in signals.items():
+        libsumo.trafficlight.setRedYellowGreenState(tls, state)
     for a, vid in enumerate(cavs):
         x, y, h, _ = poses[a]
         libsumo.vehicle.moveToXY(vid, "", -1, x + 0.5 * lengths[a] * math.cos(h),
@@ -46,6 +50,14 @@ def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float]) ->
     libsumo.simulationStep()
     return [(*libsumo.vehicle.getPosition(v), libsumo.vehicle.getAngle(v), libsumo.vehicle.getSpeed(v))
             for v in libsumo.vehicle.getIDList()]
+
+
+def logged_signals(sim: CoSim) -> dict[str, str]:
+    """The traffic-light states a bundle's log sets now (none for plain SUMO scenarios)."""
+    bundle = sim.source.bundle
+    if bundle is None or sim.step_index >= bundle.num_steps:
+        return {}
+    return {t: str(bundle.signals.tls_states[sim.step_index, j]) for j, t in enumerate(bundle.signals.tls_ids)}
 
 
 def bench_stepping(sim: CoSim, steps: int) -> tuple[float, float]:
@@ -62,7 +74,7 @@ def bench_stepping(sim: CoSim, steps: int) -> tuple[float, float]:
     plan = constant_velocity(sim.cav_states()[0], steps)
     t0 = time.perf_counter()
     for t in range(steps):
-        bare_step(cavs, plan[:, t], lengths)
+        bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
     bare = (time.perf_counter() - t0) / steps
     return ours, bare
 
@@ -86,7 +98,7 @@ def bench_branch(sim: CoSim, g: int, horizon: int, reps: int) -> tuple[float, fl
                 libsumo.vehicle.setSpeedMode(vid, 0)
                 libsumo.vehicle.setLaneChangeMode(vid, 0)
             for t in range(horizon):
-                bare_step(cavs, candidates[c][:, t], lengths)
+                bare_step(cavs, candidates[c][:, t], lengths, logged_signals(sim))
         libsumo.simulation.loadState(state_file)
     bare = (time.perf_counter() - t0) / reps
     return ours, bare

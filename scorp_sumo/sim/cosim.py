@@ -11,7 +11,6 @@ the new state is read back with plain getters.
 
 from __future__ import annotations
 
-import math
 import os
 import tempfile
 from dataclasses import dataclass, field
@@ -164,6 +163,12 @@ class CoSim:
         self._cav_length = np.zeros(0)
         self._cav_lost: set[str] = set()
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
+        bundle = source.bundle
+        t = bundle.tracks if bundle else None
+        self._replay_index = np.concatenate([t.where("replay"), t.where("parked")]) if t else np.zeros(0, np.int64)
+        self._replay_ids = [f"log{int(t.ids[i])}" for i in self._replay_index] if t else []
+        self._replay_kind = np.array([_WOMD_KIND.get(int(t.object_type[i]), len(AGENT_TYPES) - 1)
+                                      for i in self._replay_index], np.float64) if t else np.zeros(0)
 
     # --- lifecycle ------------------------------------------------------------------------------
 
@@ -243,14 +248,13 @@ class CoSim:
         x, y, heading = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
         valid = np.array(live, bool)
         n_cav, n_sumo = len(self.cav_ids), len(ids) - len(self.cav_ids)
-        replay = self._replay_rows()
-        if replay:
-            rx, ry, rh, rv, rl, rw, rk = (np.array(c) for c in zip(*(r[1:8] for r in replay), strict=True))
-            ids += [r[0] for r in replay]
-            x, y, heading = np.r_[x, rx], np.r_[y, ry], np.r_[heading, rh]
-            raw = np.r_[raw, np.stack([rx, ry, rh, rv, rl, rw, rk], axis=1)]
-            valid = np.r_[valid, np.ones(len(replay), bool)]
-        source = np.r_[np.zeros(n_cav, np.int8), np.ones(n_sumo, np.int8), np.full(len(replay), 2, np.int8)]
+        replay_ids, replay = self._replay()
+        if replay_ids:
+            ids += replay_ids
+            x, y = np.concatenate([x, replay[:, 0]]), np.concatenate([y, replay[:, 1]])
+            heading, raw = np.concatenate([heading, replay[:, 2]]), np.concatenate([raw, replay])
+            valid = np.concatenate([valid, np.ones(len(replay_ids), bool)])
+        source = np.repeat(np.array([0, 1, 2], np.int8), [n_cav, n_sumo, len(replay_ids)])
         # Keep the CAVs and whoever is within the area radius of a valid CAV.
         anchors = np.stack([x[:n_cav][valid[:n_cav]], y[:n_cav][valid[:n_cav]]], axis=1)
         keep = np.arange(len(ids)) < n_cav
@@ -262,7 +266,7 @@ class CoSim:
             x=x[rows], y=y[rows], heading=heading[rows], speed=raw[rows, 3], length=raw[rows, 4],
             width=raw[rows, 5], kind=raw[rows, 6].astype(np.int64), controlled=rows < n_cav, valid=valid[rows])
         tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
-        return Snapshot(self.time, tuple(ids[i] for i in rows), agents, source[rows], tls)
+        return Snapshot(self.time, tuple(ids[i] for i in rows.tolist()), agents, source[rows], tls)
 
     def _vehicle_pose(self, vid: str) -> tuple[float, float, float]:
         """Box centre and heading of one SUMO vehicle."""
@@ -270,18 +274,18 @@ class CoSim:
         x, y, h = from_sumo(fx, fy, libsumo.vehicle.getAngle(vid), self._size(vid)[0])
         return float(x), float(y), float(h)
 
-    def _replay_rows(self) -> list[tuple]:
-        """Agents the log replays (pedestrians, cyclists, parked and unroutable vehicles) at this step."""
-        bundle = self.source.bundle
+    def _replay(self) -> tuple[list[str], np.ndarray]:
+        """Agents the log replays at this step (pedestrians, cyclists, parked and unroutable vehicles):
+        their ids and (R, 7) rows x, y, heading, speed, length, width, kind."""
         k = self.step_index
-        if bundle is None or not 0 <= k < bundle.num_steps:
-            return []
-        t = bundle.tracks
-        idx = np.concatenate([t.where("replay"), t.where("parked")])
-        idx = idx[t.valid[idx, k]]
-        return [(f"log{int(t.ids[i])}", float(t.x[i, k]), float(t.y[i, k]), float(t.heading[i, k]),
-                 float(math.hypot(t.vx[i, k], t.vy[i, k])), float(t.length[i, k]), float(t.width[i, k]),
-                 _WOMD_KIND.get(int(t.object_type[i]), len(AGENT_TYPES) - 1), True, 2) for i in idx]
+        if not self._replay_ids or not 0 <= k < self.source.bundle.num_steps:
+            return [], np.zeros((0, 7))
+        t = self.source.bundle.tracks
+        present = t.valid[self._replay_index, k]
+        i = self._replay_index[present]
+        rows = np.stack([t.x[i, k], t.y[i, k], t.heading[i, k], np.hypot(t.vx[i, k], t.vy[i, k]),
+                         t.length[i, k], t.width[i, k], self._replay_kind[present]], axis=1)
+        return [self._replay_ids[j] for j in np.flatnonzero(present)], rows
 
     # --- CAVs -----------------------------------------------------------------------------------
 
