@@ -23,7 +23,7 @@ import numpy as np
 
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.poses import heading_to_sumo_angle
-from scorp_sumo.sim.workers import Job, WorkerPool
+from scorp_sumo.sim.workers import Job, WorkerPool, parallel_branch
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT = ROOT / "networks" / "sumo" / "intersection" / "intersection.sumocfg"
@@ -141,6 +141,14 @@ def main() -> None:
         ours, bare = bench_branch(sim, 10, 40, 3)
         print(f"(b) branching  : CoSim {ours * 1e3:7.1f} ms, bare libsumo {bare * 1e3:7.1f} ms "
               f"(save + 10 x 40 steps), ratio {ours / bare:.2f}x (target <= 1.2x)")
+        with WorkerPool(2, config) as pool:
+            candidates = np.repeat(constant_velocity(sim.cav_states()[0], 40)[None], 10, axis=0)
+            parallel_branch(pool, sim, candidates)  # warm-up: the workers start their simulations
+            t0 = time.perf_counter()
+            for _ in range(3):
+                parallel_branch(pool, sim, candidates)
+            spread = (time.perf_counter() - t0) / 3
+        print(f"    spread over 2 workers: {spread * 1e3:7.1f} ms ({ours / spread:.2f}x faster than one process)")
     rates = bench_workers(args.scenario, config, args.episodes)
     print(f"(c) throughput : {rates[1]:.2f} episodes/s with 1 worker, {rates[2]:.2f} with 2, "
           f"speed-up {rates[2] / rates[1]:.2f}x (target >= 1.7x on 2 cores)")

@@ -271,3 +271,23 @@ def test_env_speaks_the_gymnasium_five_tuple(bundles: dict[str, Path]) -> None:
         assert steps == 8 and truncated
     finally:
         env.close()
+
+
+def test_candidates_spread_over_workers_give_the_same_rollouts(bundles: dict[str, Path]) -> None:
+    from scorp_sumo.sim.workers import parallel_branch
+
+    config = SimConfig(cav_selection="all", max_cavs=4)
+    with CoSim(ScenarioSource.from_bundle(bundles["four_way"]), config) as sim, WorkerPool(2, config) as pool:
+        sim.reset()
+        sim.execute(np.repeat(sim.cav_states()[0][:, None], 3, axis=1))
+        rng = np.random.default_rng(2)
+        controls = rng.uniform(-2, 1, size=(5, len(sim.cav_ids), 20, 2)) * np.array([1.0, 0.05])
+        candidates = np.stack([sim.plan_from_controls(c) for c in controls])
+        before = sim.snapshot()
+        spread = parallel_branch(pool, sim, candidates)
+        np.testing.assert_allclose(sim.snapshot().boxes(), before.boxes(), atol=1e-9)  # not moved here
+        local = sim.branch(candidates)
+    np.testing.assert_array_equal(spread.cav, local.cav)
+    np.testing.assert_array_equal(spread.cav_valid, local.cav_valid)
+    b = local.others.shape[2]
+    np.testing.assert_array_equal(spread.others[:, :, :b], local.others)

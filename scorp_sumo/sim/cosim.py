@@ -123,6 +123,8 @@ class ScenarioSource:
     def __init__(self, sumocfg: Path, net: Path, bundle: Bundle | None = None) -> None:
         self.sumocfg, self.net, self.bundle = Path(sumocfg), Path(net), bundle
         self.name = bundle.scenario_id if bundle else self.sumocfg.stem
+        # What `open` takes to make the same source again (in a worker process, say).
+        self.path = bundle.path if bundle else self.sumocfg
 
     @classmethod
     def from_bundle(cls, path: str | Path | Bundle) -> ScenarioSource:
@@ -161,6 +163,7 @@ class CoSim:
         self._running = False
         self.cav_ids: tuple[str, ...] = ()
         self._cav_length = np.zeros(0)
+        self._saved_lost: set[str] = set()
         self._cav_lost: set[str] = set()
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
         bundle = source.bundle
@@ -204,6 +207,10 @@ class CoSim:
         self._own_cavs()
         self.reference = self._log_reference() if bundle else self._sumo_reference()
         return self.snapshot()
+
+    @property
+    def running(self) -> bool:
+        return self._running
 
     def close(self) -> None:
         if self._running:
@@ -405,24 +412,42 @@ class CoSim:
         Background vehicles react to each candidate. speed/lane-change modes are not part of SUMO's saved
         state, so they are re-applied after every load.
         """
+        state = self.save_state()
+        try:
+            return self.branch_from(state, candidates)
+        finally:
+            self._load(state, self._saved_lost)
+
+    def save_state(self) -> str:
+        """Save the simulation state to this CoSim's state file; its path, which another process started
+        with the same scenario can load (see `branch_from` and `scorp_sumo.sim.workers.parallel_branch`)."""
+        self._guard(lambda: libsumo.simulation.saveState(self._state_file))
+        self._saved_lost = set(self._cav_lost)
+        return self._state_file
+
+    def branch_from(self, state_file: str, candidates: np.ndarray, cav_ids: tuple[str, ...] | None = None,
+                    lost: set[str] | None = None) -> BranchResult:
+        """Rollouts of G candidates (G, A, H, 4), each from the saved state ``state_file``.
+
+        ``cav_ids`` / ``lost``: the CAVs of the process that saved the state (default: this one's).
+        Leaves the simulation wherever the last candidate ended.
+        """
+        if cav_ids is not None:
+            self.cav_ids = tuple(cav_ids)
+        lost = self._saved_lost if lost is None else set(lost)
         g_count, a_count = candidates.shape[:2]
         if a_count != len(self.cav_ids):
             raise ValueError(f"branch: candidates plan {a_count} CAVs, the episode has {len(self.cav_ids)}")
-        lost = set(self._cav_lost)
-        self._guard(lambda: libsumo.simulation.saveState(self._state_file))
         rows: list[list[Snapshot]] = []
-        try:
-            for g in range(g_count):
-                # Every candidate starts from the loaded state (saved with 6 decimals), the first one
-                # too, so that the same candidate gives bit-identical rollouts whatever its index.
-                self._load(lost)
-                rows.append(self.execute(candidates[g]))
-        finally:
-            self._load(lost)
+        for g in range(g_count):
+            # Every candidate starts from the loaded state (saved with 6 decimals), the first one
+            # too, so that the same candidate gives bit-identical rollouts whatever its index.
+            self._load(state_file, lost)
+            rows.append(self.execute(candidates[g]))
         return _stack_branches(rows, a_count)
 
-    def _load(self, lost: set[str]) -> None:
-        self._guard(lambda: libsumo.simulation.loadState(self._state_file))
+    def _load(self, state_file: str, lost: set[str]) -> None:
+        self._guard(lambda: libsumo.simulation.loadState(state_file))
         self._cav_lost = set(lost)
         self._own_cavs()
         self._apply_log()
@@ -446,7 +471,7 @@ class CoSim:
     def _sumo_reference(self) -> tuple[np.ndarray, np.ndarray]:
         """SUMO's own continuation of the start state (no CAV control), then back to the start."""
         steps = self.config.episode_steps
-        self._guard(lambda: libsumo.simulation.saveState(self._state_file))
+        state = self.save_state()
         out, valid = np.zeros((len(self.cav_ids), steps, 3)), np.zeros((len(self.cav_ids), steps), bool)
         for vid in self.cav_ids:  # SUMO drives them in the reference
             libsumo.vehicle.setSpeedMode(vid, 31)
@@ -458,7 +483,7 @@ class CoSim:
                 if vid in present:
                     out[a, k] = self._vehicle_pose(vid)[:3]
                     valid[a, k] = True
-        self._load(set())
+        self._load(state, self._saved_lost)
         return out, valid
 
 
