@@ -141,6 +141,74 @@ def test_projection_equals_brute_force_and_torch():
     np.testing.assert_allclose(routes.project(torch.as_tensor(xy)).numpy(), s, atol=1e-9)
 
 
+def full_search(routes: Routes, xy: np.ndarray) -> np.ndarray:
+    """Projection on every segment of the route, same arithmetic as Routes.project: what its pruning must keep."""
+    p = xy[..., None, :]  # (..., A, T, 1, 2)
+    a, u, length = routes.start[:, None], routes.direction[:, None], routes.length[:, None]  # (A, 1, K, ...)
+    rel_x, rel_y = p[..., 0] - a[..., 0], p[..., 1] - a[..., 1]
+    t = np.minimum(np.maximum(rel_x * u[..., 0] + rel_y * u[..., 1], 0.0 * rel_x), length)
+    ex, ey = rel_x - t * u[..., 0], rel_y - t * u[..., 1]
+    d2 = np.where(routes.valid[:, None], ex * ex + ey * ey, math.inf)
+    k = d2.argmin(axis=-1)[..., None]
+    return np.take_along_axis(routes.s_start[:, None] + t, k, axis=-1)[..., 0]
+
+
+def test_pruned_projection_equals_full_search_on_loops_and_far_points():
+    rng = np.random.default_rng(7)
+    arc = np.linspace(0, 2 * math.pi, 90)
+    turn = np.linspace(0, math.pi, 12)[1:-1]
+    hairpin = np.concatenate([np.column_stack([np.linspace(0, 60, 40), np.zeros(40)]),  # east, then back west
+                              np.column_stack([60 + 0.4 * np.sin(turn), 0.4 - 0.4 * np.cos(turn)]),  # 0.8 m apart
+                              np.column_stack([np.linspace(60, 0, 40), np.full(40, 0.8)])])
+    lines = [
+        hairpin,
+        np.column_stack([20 * np.cos(1.5 * arc), 20 * np.sin(1.5 * arc)]),  # a ring and a half: passes itself
+        np.column_stack([(5 + 3 * arc) * np.cos(3 * arc), (5 + 3 * arc) * np.sin(3 * arc)]),  # spiral, 9 m apart
+        np.column_stack([30 * np.sin(2 * arc), 15 * np.sin(arc)]),  # figure eight: crosses itself
+        np.array([[0.0, 0.0], [1e-3, 0.0], [50.0, 0.0]]),  # a very short segment first
+        np.array([[10.0, 10.0], [11.0, 10.0]]),  # a single segment
+    ] + [np.cumsum(rng.normal(0, 3, (int(rng.integers(3, 80)), 2)), axis=0) for _ in range(6)]
+    origin = np.array([-7800.0, -6700.0])  # SUMO coordinates of converted WOMD scenarios are this large
+    routes = Routes.from_polylines([line + origin for line in lines], simplify=0)
+    g, steps = 6, 25
+    ends = routes.start[np.arange(len(lines)), np.maximum(routes.valid.sum(axis=1) - 1, 0)]
+    for spread in (0.0, 0.3, 3.0, 40.0):  # candidates: identical, close, apart, scattered over the whole route
+        centre = origin + rng.uniform(-25, 25, (1, len(lines), steps, 2))
+        centre[0, :, ::5] = ends[:, None] + rng.normal(0, 2, (len(lines), 1, 2))  # near the ends and beyond
+        xy = centre + rng.normal(0, spread, (g, len(lines), steps, 2))
+        xy[:, :, 3] = origin + rng.uniform(-3000, 3000, (g, len(lines), 2))  # far from every route
+        xy[:, 0, 7] = origin + [30.0, 0.4] + rng.normal(0, 0.05, (g, 2))  # between the two branches of the hairpin
+        s = routes.project(xy)
+        np.testing.assert_array_equal(s, full_search(routes, xy))
+        np.testing.assert_array_equal(routes.project(torch.as_tensor(xy)).numpy(), s)
+        np.testing.assert_array_equal(routes.project(xy[2]), s[2])  # no leading dims
+        assert (s >= 0).all() and (s <= routes.total[:, None] + 1e-9).all()
+    # The two branches of the hairpin: points just off each go to their own branch, not to the other one.
+    branches = np.zeros((2, len(lines), 1, 2))
+    branches[0], branches[1] = origin + [30.0, 0.1], origin + [30.0, 0.7]
+    s_hp = routes.project(branches)[:, 0, 0]
+    np.testing.assert_allclose(s_hp, [30.0, routes.total[0] - 30.0], atol=1e-6)
+    # A non-finite point gives NaN there and leaves the others of its agent and step exact.
+    xy[1, 4, 9] = np.nan
+    s = routes.project(xy)
+    assert np.isnan(s[1, 4, 9]) and np.isnan(s).sum() == 1
+    finite = np.ones(s.shape, bool)
+    finite[1, 4, 9] = False
+    np.testing.assert_array_equal(s[finite], full_search(routes, xy)[finite])
+    np.testing.assert_array_equal(routes.project(torch.as_tensor(xy)).numpy(), s)
+
+
+def test_overlap_broadcasts_leading_dims():
+    rng = np.random.default_rng(8)
+    boxes, others = random_boxes(rng, (4, 6, 5), 5.0), random_boxes(rng, (3, 5), 5.0)  # others shared by candidates
+    valid, others_valid = rng.random((4, 6, 5)) > 0.1, rng.random((3, 5)) > 0.1
+    dense = box_overlap(boxes[:, :, None], others[None, None]) & valid[:, :, None] & others_valid[None, None]
+    assert (cross_overlap(boxes, valid, others, others_valid) == dense).all() and dense.any()
+    pair = pairwise_overlap(boxes, valid)
+    assert (overlaps_any(boxes, valid, others, others_valid) == (pair.any(axis=-2) | dense.any(axis=-2))).all()
+    assert overlaps_any(boxes[:, :0], valid[:, :0], others, others_valid).shape == (4, 0, 5)
+
+
 def test_kinematics_flags_hard_brake_and_sharp_turn_but_not_slow_turning():
     kin = KinematicsConfig()
     t = np.arange(11) * 0.1

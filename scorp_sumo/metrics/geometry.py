@@ -66,43 +66,76 @@ def box_overlap(a: Array, b: Array) -> Array:
     return ~_separated(_features(a), _features(b))
 
 
-def _reduce_leading(x: Array, op: str) -> Array:
-    """min/max of (..., A, T, k) over the leading dims and T → (A, k)."""
+def _merge_leading(x: Array, lead: tuple[int, ...], keep: int) -> Array:
+    """x with its leading dims broadcast to ``lead`` and merged into one: (L, *its last ``keep`` dims)."""
     xp = namespace(x)
-    x = x.reshape((-1, *x.shape[-3:])) if x.ndim > 3 else x[None]
-    return (xp.amin if op == "min" else xp.amax)(x, axis=(0, 2))
+    tail = tuple(x.shape[x.ndim - keep:])
+    return xp.broadcast_to(x, (*lead, *tail)).reshape((-1, *tail))
 
 
-def _overlap(boxes: Array, valid: Array, others: Array, others_valid: Array, exclude_self: bool) -> Array:
+def _bool_zeros(shape: tuple[int, ...], like: Array) -> Array:
+    if isinstance(like, torch.Tensor):
+        return torch.zeros(shape, dtype=torch.bool, device=like.device)
+    return np.zeros(shape, bool)
+
+
+def _overlap_hits(boxes: Array, valid: Array, others: Array, others_valid: Array,
+                  pairwise: bool) -> tuple[tuple[int, ...], tuple[Array, ...]]:
+    """The overlapping pairs of boxes (..., A, T, 5) and others (..., B, T, 5) at the same step, both valid.
+
+    → the broadcast leading shape and index arrays (m, i, j, t) of every overlap, m over the leading dims
+    merged into one; ``pairwise`` (others is boxes): each unordered pair once, i < j.
+    """
     xp = namespace(boxes)
-    feat_a, feat_b = _features(boxes), _features(others)  # (..., A, T, 7), (..., B, T, 7)
-    out = xp.zeros_like(valid[..., :, None, :] & others_valid[..., None, :, :])  # (..., A, B, T)
-    if 0 in out.shape:
-        return out
+    n_a, steps, n_b = boxes.shape[-3], boxes.shape[-2], others.shape[-3]
+    lead = tuple(np.broadcast_shapes(tuple(boxes.shape[:-3]), tuple(valid.shape[:-2]), tuple(others.shape[:-3]),
+                                     tuple(others_valid.shape[:-2])))
+    empty = nonzero(_bool_zeros((1, 1, 1, 1), boxes))
+    if 0 in (*lead, n_a, n_b, steps):
+        return lead, empty
+    box_a, ok_a = _merge_leading(boxes, lead, 3), _merge_leading(valid, lead, 2)  # (L, A, T, 5), (L, A, T)
+    if pairwise:
+        box_b, ok_b = box_a, ok_a
+    else:
+        box_b, ok_b = _merge_leading(others, lead, 3), _merge_leading(others_valid, lead, 2)
+    x_a, y_a, r_a = box_a[..., 0], box_a[..., 1], xp.hypot(0.5 * box_a[..., 3], 0.5 * box_a[..., 4])  # (L, A, T)
+    x_b, y_b, r_b = (x_a, y_a, r_a) if pairwise else (
+        box_b[..., 0], box_b[..., 1], xp.hypot(0.5 * box_b[..., 3], 0.5 * box_b[..., 4]))
     # Pairs whose bounding boxes over every step and candidate (widened by the box radii) never meet cannot
-    # overlap: the dense tests below run on the remaining pairs only. Invalid boxes do not widen the bounds.
+    # overlap; then pairs whose bounding circles are apart at a step; the SAT runs on the remaining pair-steps
+    # only. Invalid boxes do not widen the bounds. Neither test changes the answer.
     inf = math.inf
 
-    def bounds(feat: Array, ok: Array) -> tuple[Array, Array]:
-        reach = feat[..., 6:7]
-        lo = xp.where(ok[..., None], feat[..., :2] - reach, inf)
-        hi = xp.where(ok[..., None], feat[..., :2] + reach, -inf)
-        return _reduce_leading(lo, "min"), _reduce_leading(hi, "max")  # (A, 2)
+    def bounds(x: Array, y: Array, r: Array, ok: Array) -> tuple[Array, ...]:
+        def reduce(v: Array, fill: float) -> Array:  # over the leading dims, then the steps: (A,)
+            op = xp.amin if fill > 0 else xp.amax
+            return op(op(xp.where(ok, v, fill), axis=0), axis=-1)
 
-    (lo_a, hi_a), (lo_b, hi_b) = bounds(feat_a, valid), bounds(feat_b, others_valid)
-    meet = ((lo_a[:, None] <= hi_b[None]) & (lo_b[None] <= hi_a[:, None])).all(axis=-1)  # (A, B)
-    if exclude_self:
-        meet = meet & ~(xp.eye(meet.shape[0], dtype=meet.dtype) if xp is np
-                        else torch.eye(meet.shape[0], dtype=torch.bool, device=meet.device))
+        return reduce(x - r, inf), reduce(x + r, -inf), reduce(y - r, inf), reduce(y + r, -inf)
+
+    xlo_a, xhi_a, ylo_a, yhi_a = bounds(x_a, y_a, r_a, ok_a)
+    xlo_b, xhi_b, ylo_b, yhi_b = (xlo_a, xhi_a, ylo_a, yhi_a) if pairwise else bounds(x_b, y_b, r_b, ok_b)
+    meet = ((xlo_a[:, None] <= xhi_b[None]) & (xlo_b[None] <= xhi_a[:, None])
+            & (ylo_a[:, None] <= yhi_b[None]) & (ylo_b[None] <= yhi_a[:, None]))  # (A, B)
+    if pairwise:  # the SAT is symmetric in its two boxes, to the bit: i < j only
+        meet = meet & (xp.triu(xp.ones_like(meet), 1) if xp is torch else np.triu(meet, 1))
     i, j = nonzero(meet)  # (P,) candidate pairs
-    fa, fb = feat_a[..., i, :, :], feat_b[..., j, :, :]  # (..., P, T, 7)
-    dx, dy, reach = fb[..., 0] - fa[..., 0], fb[..., 1] - fa[..., 1], fa[..., 6] + fb[..., 6]
-    near = (dx * dx + dy * dy <= reach * reach) & valid[..., i, :] & others_valid[..., j, :]  # (..., P, T)
-    idx = nonzero(near)
-    hit = xp.zeros_like(near)
-    hit[idx] = ~_separated(fa[idx], fb[idx])  # SAT on the near pairs only
-    out[..., i, j, :] = hit
-    return out
+    dx, dy = x_b[:, j] - x_a[:, i], y_b[:, j] - y_a[:, i]  # (L, P, T)
+    reach = r_a[:, i] + r_b[:, j]
+    near = (dx * dx + dy * dy <= reach * reach) & ok_a[:, i] & ok_b[:, j]
+    m, p, t = nonzero(near)
+    i, j = i[p], j[p]
+    hit = ~_separated(_features(box_a[m, i, t]), _features(box_b[m, j, t]))  # SAT on the near pair-steps only
+    return lead, (m[hit], i[hit], j[hit], t[hit])
+
+
+def _dense(boxes: Array, others: Array, lead: tuple[int, ...], hits: tuple[Array, ...], mirror: bool) -> Array:
+    m, i, j, t = hits
+    out = _bool_zeros((int(np.prod(lead)), boxes.shape[-3], others.shape[-3], boxes.shape[-2]), boxes)
+    out[m, i, j, t] = True
+    if mirror:
+        out[m, j, i, t] = True
+    return out.reshape((*lead, *out.shape[1:]))
 
 
 def cross_overlap(boxes: Array, valid: Array, others: Array, others_valid: Array) -> Array:
@@ -111,19 +144,31 @@ def cross_overlap(boxes: Array, valid: Array, others: Array, others_valid: Array
     boxes (..., A, T, 5), valid (..., A, T); others (..., B, T, 5), others_valid (..., B, T)
     → (..., A, B, T) bool, False wherever either box is invalid.
     """
-    return _overlap(boxes, valid, others, others_valid, exclude_self=False)
+    lead, hits = _overlap_hits(boxes, valid, others, others_valid, pairwise=False)
+    return _dense(boxes, others, lead, hits, mirror=False)
 
 
 def pairwise_overlap(boxes: Array, valid: Array) -> Array:
     """boxes (..., A, T, 5), valid (..., A, T) → (..., A, A, T) bool; an agent never overlaps itself."""
-    return _overlap(boxes, valid, boxes, valid, exclude_self=True)
+    lead, hits = _overlap_hits(boxes, valid, boxes, valid, pairwise=True)
+    return _dense(boxes, boxes, lead, hits, mirror=True)
 
 
 def overlaps_any(boxes: Array, valid: Array, others: Array | None = None, others_valid: Array | None = None) -> Array:
     """(..., A, T) bool: the agent overlaps another of ``boxes`` or any of ``others`` (shapes as cross_overlap)."""
-    hit = pairwise_overlap(boxes, valid).any(axis=-2)
+    n_a, steps = boxes.shape[-3], boxes.shape[-2]
+
+    def flags(lead: tuple[int, ...], hits: tuple[Array, ...], both: bool) -> Array:
+        m, i, j, t = hits
+        out = _bool_zeros((int(np.prod(lead)), n_a, steps), boxes)
+        out[m, i, t] = True
+        if both:
+            out[m, j, t] = True
+        return out.reshape((*lead, n_a, steps))
+
+    hit = flags(*_overlap_hits(boxes, valid, boxes, valid, pairwise=True), both=True)
     if others is not None:
-        hit = hit | cross_overlap(boxes, valid, others, others_valid).any(axis=-2)
+        hit = hit | flags(*_overlap_hits(boxes, valid, others, others_valid, pairwise=False), both=False)
     return hit
 
 

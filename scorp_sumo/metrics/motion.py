@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 import shapely
 import torch
 
-from scorp_sumo.metrics.geometry import Array, namespace
+from scorp_sumo.metrics.geometry import Array, namespace, nonzero
 
 
 @dataclass(frozen=True)
@@ -117,53 +118,85 @@ class Routes:
             s_start[a, :m], valid[a, :m] = np.r_[0.0, np.cumsum(seg)[:-1]], True
         return cls(start, direction, length, s_start, valid, length.sum(axis=1))
 
+    @cached_property
+    def _flat(self) -> dict[str, np.ndarray]:
+        """The real segments of every agent, unpadded and agent after agent in route order (an agent without
+        one keeps its first padding slot: a zero-length segment, as the padded search would fall back to)."""
+        keep = self.valid.copy()
+        keep[~keep.any(axis=1), 0] = True
+        agent, k = np.nonzero(keep)
+        count = keep.sum(axis=1)
+        return {"agent": agent, "first": np.r_[0, np.cumsum(count)[:-1]],
+                "ax": self.start[agent, k, 0], "ay": self.start[agent, k, 1],
+                "ux": self.direction[agent, k, 0], "uy": self.direction[agent, k, 1],
+                "length": self.length[agent, k], "s_start": self.s_start[agent, k],
+                "scale": np.asarray(float(np.abs(self.start).max(initial=0.0) + self.length.max(initial=0.0)))}
+
     def project(self, xy: Array) -> Array:
         """(..., A, T, 2) points → (..., A, T) arc length of the nearest point of each agent's route.
 
         Points beyond the ends project onto them (0 or the route length); ties go to the earlier segment.
         """
         xp = namespace(xy)
-        seg = {k: getattr(self, k) for k in ("start", "direction", "length", "s_start", "valid")}
+        if xp is np and not np.issubdtype(np.asarray(xy).dtype, np.floating):
+            xy = np.asarray(xy, np.float64)
+        *lead, n_agents, steps, _ = xy.shape
+        if 0 in xy.shape:
+            return xy[..., 0]
+        pts = xy.reshape((-1, n_agents, steps, 2))  # (L, A, T, 2): the leading dims merged
+        f = self._flat
         if xp is torch:
-            seg = {k: torch.as_tensor(v, device=xy.device) for k, v in seg.items()}
-            seg = {k: v if v.dtype == torch.bool else v.to(xy.dtype) for k, v in seg.items()}
-        # Exact pruning per agent and step: with c, r the centre and half-diagonal of the points' bounding box
-        # over the leading dims, the nearest segment of every point is within d(c) + r, so segments whose own
-        # bounding box is farther than that from the points' box cannot be the nearest.
-        lead = xy.reshape((-1, *xy.shape[-3:])) if xy.ndim > 3 else xy[None]
-        lo, hi = xp.amin(lead, axis=0), xp.amax(lead, axis=0)  # (A, T, 2)
+            f = {k: torch.as_tensor(v, device=xy.device) for k, v in f.items()}
+            f = {k: v if k in ("agent", "first") else v.to(xy.dtype) for k, v in f.items()}
+        agent = f["agent"]
+        # Exact pruning per agent and step. With c, r the centre and half-diagonal of the points' bounding box
+        # over the leading dims, each point p is within r of c, so d(p, route) <= d(c, route) + r and the
+        # nearest segment k of p has d(c, k) <= d(p, k) + r <= d(c, route) + 2 r: segments farther from c
+        # than that (plus a rounding margin) cannot hold the nearest point of any of the points, in whatever
+        # shape the route takes (loops included). Non-finite bounds keep every segment.
+        lo, hi = xp.amin(pts, axis=0), xp.amax(pts, axis=0)  # (A, T, 2)
         centre = 0.5 * (lo + hi)
         reach = 0.5 * xp.hypot(hi[..., 0] - lo[..., 0], hi[..., 1] - lo[..., 1])  # (A, T)
-        a, u = seg["start"][:, None], seg["direction"][:, None]  # (A, 1, K, 2)
-        _, d2 = _nearest_on_segments(centre, a, u, seg["length"][:, None], seg["valid"][:, None])  # (A, T, K)
-        bound = xp.sqrt(xp.amin(d2, axis=-1)) + reach + 1e-9  # (A, T)
-        end = a + u * seg["length"][:, None, :, None]
-        gap_lo = xp.maximum(xp.minimum(a, end) - hi[:, :, None], 0.0 * a)  # (A, T, K, 2): box-to-box gaps
-        gap_hi = xp.maximum(lo[:, :, None] - xp.maximum(a, end), 0.0 * a)
-        gap = xp.maximum(gap_lo, gap_hi)
-        keep = seg["valid"][:, None] & (xp.hypot(gap[..., 0], gap[..., 1]) <= bound[..., None])  # (A, T, K)
-        width = int(keep.sum(axis=-1).max())
-        order = xp.argsort(~keep, axis=-1, stable=True)[..., :width]  # kept segments first, in route order
+        cx, cy = centre[..., 0].T[:, agent], centre[..., 1].T[:, agent]  # (T, S)
+        _, d2 = _nearest_flat(cx, cy, f)
+        d2_min = _segment_min(d2, f["first"], agent)  # (T, A)
+        eps = (torch.finfo(xy.dtype) if xp is torch else np.finfo(xy.dtype)).eps
+        tol = 1e-6 + 64 * eps * (xp.abs(centre[..., 0]) + xp.abs(centre[..., 1]) + f["scale"]).T  # (T, A)
+        bound = xp.sqrt(d2_min) + 2 * reach.T + tol
+        keep = (d2 <= (bound * bound)[:, agent]) | (d2 <= d2_min[:, agent]) | ~xp.isfinite(bound)[:, agent]
+        step, seg = nonzero(keep)  # (M,): by step, then agent, then route order
+        group = step * n_agents + agent[seg]  # each (step, agent) keeps at least its segment nearest to c
+        sub = {k: f[k][seg] for k in ("ax", "ay", "ux", "uy", "length", "s_start")}
+        t, d2 = _nearest_flat(pts[..., 0][:, agent[seg], step], pts[..., 1][:, agent[seg], step], sub)  # (L, M)
+        change = xp.ones_like(group, dtype=torch.bool if xp is torch else bool)
+        change[1:] = group[1:] != group[:-1]
+        starts = nonzero(change)[0]  # (T A,) where each (step, agent) group begins
+        best = _segment_min(d2, starts, group)  # (L, T A)
+        idx = xp.arange(group.shape[0], device=xy.device) if xp is torch else np.arange(group.shape[0])
+        first = _segment_min(xp.where(d2 == best[:, group], idx, group.shape[0]), starts, group)  # ties: earliest
+        first = xp.where(first < group.shape[0], first, starts)  # NaN points: NaN from their first segment
         take = torch.take_along_dim if xp is torch else np.take_along_axis
-
-        def pick(v: Array) -> Array:  # (A, K) → (A, T, width)
-            return take(v[:, None], order, axis=-1)
-
-        sub_a = xp.stack([pick(seg["start"][..., 0]), pick(seg["start"][..., 1])], axis=-1)  # (A, T, width, 2)
-        sub_u = xp.stack([pick(seg["direction"][..., 0]), pick(seg["direction"][..., 1])], axis=-1)
-        t, d2 = _nearest_on_segments(xy, sub_a, sub_u, pick(seg["length"]), take(keep, order, axis=-1))
-        best = xp.argmin(d2, axis=-1)[..., None]  # (..., A, T, 1)
-        return take(pick(seg["s_start"]) + t, best, axis=-1)[..., 0]
+        s = sub["s_start"][first] + take(t, first, axis=1)  # (L, T A)
+        return s.reshape((-1, steps, n_agents)).swapaxes(-1, -2).reshape((*lead, n_agents, steps))
 
 
-def _nearest_on_segments(p: Array, a: Array, u: Array, length: Array, valid: Array) -> tuple[Array, Array]:
-    """Points (..., 2) against segments a + t u, 0 <= t <= length, broadcast on (..., K) → t and squared
-    distance (..., K) of the nearest point of each segment (distance inf for invalid segments)."""
-    xp = namespace(p)
-    rel_x, rel_y = p[..., 0:1] - a[..., 0], p[..., 1:2] - a[..., 1]  # (..., K)
-    t = xp.minimum(xp.maximum(rel_x * u[..., 0] + rel_y * u[..., 1], 0.0 * rel_x), length)
-    ex, ey = rel_x - t * u[..., 0], rel_y - t * u[..., 1]
-    return t, xp.where(valid, ex * ex + ey * ey, math.inf)
+def _nearest_flat(px: Array, py: Array, seg: dict[str, Array]) -> tuple[Array, Array]:
+    """Point coordinates (..., M) against segments a + t u, 0 <= t <= length, given as (M,) arrays in ``seg``
+    → t and squared distance (..., M) of the nearest point of each segment."""
+    xp = namespace(px)
+    rel_x, rel_y = px - seg["ax"], py - seg["ay"]
+    t = xp.minimum(xp.maximum(rel_x * seg["ux"] + rel_y * seg["uy"], 0.0 * rel_x), seg["length"])
+    ex, ey = rel_x - t * seg["ux"], rel_y - t * seg["uy"]
+    return t, ex * ex + ey * ey
+
+
+def _segment_min(x: Array, starts: Array, group: Array) -> Array:
+    """Minimum over the last axis of (..., M) in contiguous groups: ``starts`` (G,) where each group begins,
+    ``group`` (M,) each entry's group → (..., G). Every group must be non-empty."""
+    if isinstance(x, torch.Tensor):
+        out = x.new_empty((*x.shape[:-1], starts.shape[0]))
+        return out.scatter_reduce_(-1, group.expand_as(x), x, "amin", include_self=False)
+    return np.minimum.reduceat(x, starts, axis=-1)
 
 
 def progress_steps(s: Array, valid: Array, s_max: float, clip: bool = False) -> Array:
