@@ -111,7 +111,14 @@ def _add_pretrain(sub: argparse._SubParsersAction) -> None:
     add_pretrain_parser(sub)
 
 
-SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect, _add_convert, _add_pretrain)
+def _add_generate(sub: argparse._SubParsersAction) -> None:
+    from scorp_sumo.train.generate import add_generate_parser
+
+    add_generate_parser(sub)
+
+
+SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect, _add_convert, _add_pretrain,
+                                                                         _add_generate)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -34,6 +34,7 @@ from scorp_sumo.planner.diffusion import Diffusion
 from scorp_sumo.planner.model import PlannerModel
 from scorp_sumo.planner.presets import PRESETS, PlannerConfig, get_preset
 from scorp_sumo.scene import SceneContext
+from scorp_sumo.train.data import BatchedBundles, BundleDataset, bundle_folders
 from scorp_sumo.train.synthetic import SyntheticSceneDataset
 
 # The paper's warm-up / decay period (steps); the small preset trains for far fewer steps.
@@ -58,12 +59,19 @@ class TrainConfig:
     checkpoint_every: int = field(default=500, metadata={"help": "steps between checkpoints"})
     log_every: int = field(default=10, metadata={"help": "steps between log rows"})
     device: str = field(default="auto", metadata={"help": "cpu, cuda, cuda:N or auto"})
-    synthetic_batches: int = field(default=10_000, metadata={"help": "batches in the synthetic dataset"})
+    synthetic_batches: int = field(default=10_000, metadata={
+        "help": "batches in the synthetic dataset (with --data: batches per pass of the batch sequence)"})
     normalizer_batches: int = field(default=20, metadata={"help": "batches used to fit the control normalizer"})
+    data: str = field(default="", metadata={
+        "help": "folder of scenario bundles to imitate (scorp convert / scorp generate); empty: synthetic scenes"})
+    data_steps_every: int = field(default=0, metadata={
+        "help": "with --data: also sample every n-th log step after the current one (0: the current step only)"})
 
     def __post_init__(self) -> None:
         if self.preset not in PRESETS:
             raise ValueError(f"unknown preset {self.preset!r}; choose from {', '.join(PRESETS)}")
+        if self.data_steps_every < 0:
+            raise ValueError(f"TrainConfig.data_steps_every must be >= 0, got {self.data_steps_every}")
         for name in ("steps", "batch_size", "checkpoint_every", "log_every", "synthetic_batches",
                      "normalizer_batches"):
             if getattr(self, name) < 1:
@@ -180,7 +188,13 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
     pcfg = planner_config if planner_config is not None else config.planner_config()
     out = Path(config.out)
     checkpoint_path = out / "last.pt"
-    if data is None:
+    if data is None and config.data:
+        folders = bundle_folders(config.data)
+        if not folders:
+            raise TrainingError(f"{config.data}: no scenario bundles found")
+        data = BatchedBundles(BundleDataset(folders, pcfg, config.data_steps_every), config.batch_size,
+                              config.seed, config.synthetic_batches)
+    elif data is None:
         data = SyntheticSceneDataset(pcfg, config.batch_size, config.synthetic_batches, config.seed)
 
     torch.manual_seed(config.seed)
@@ -302,8 +316,8 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
 
 def add_pretrain_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("pretrain", help="imitation pre-training of the diffusion planner",
-                       description="Pre-train the planner by imitation (the paper's Algorithm 1) on synthetic "
-                                   "scenes for now; writes last.pt and log.csv under --out. --resume continues "
-                                   "a run exactly.")
+                       description="Pre-train the planner by imitation (the paper's Algorithm 1) on scenario "
+                                   "bundles (--data) or synthetic scenes; writes last.pt and log.csv under --out. "
+                                   "--resume continues a run exactly.")
     add_config_arguments(p, TrainConfig)
     p.set_defaults(func=_cmd_pretrain)
