@@ -252,14 +252,14 @@ def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin
              '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
              'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">']
     for r in sorted(routes, key=lambda r: (r.depart_step, r.sumo_id)):
-        lines.append(f'    <vType id="{r.sumo_id}_type" vClass="passenger" length="{r.length:.2f}" '
-                     f'width="{r.width:.2f}" height="{r.height:.2f}" minGap="{config.min_gap_m:.2f}" '
+        lines.append(f'    <vType id="{r.sumo_id}_type" vClass="passenger" length="{r.length:.3f}" '
+                     f'width="{r.width:.3f}" height="{r.height:.3f}" minGap="{config.min_gap_m:.2f}" '
                      f'sigma="{config.driver_sigma:.2f}" speedFactor="{r.speed_factor:.3f}" speedDev="0"/>')
     for r in sorted(routes, key=lambda r: (r.depart_step, r.sumo_id)):
         checks = ' insertionChecks="none"' if r.depart_step == begin_step else ""
         lines.append(f'    <vehicle id={quoteattr(r.sumo_id)} type="{r.sumo_id}_type" '
                      f'depart="{(r.depart_step - 1) * dt:.2f}" departLane="{r.depart_lane}" '
-                     f'departPos="{r.depart_pos:.2f}" departSpeed="{r.depart_speed:.2f}"{checks}>')
+                     f'departPos="{r.depart_pos:.3f}" departSpeed="{r.depart_speed:.3f}"{checks}>')
         lines.append(f'        <route edges="{" ".join(r.edges)}"/>')
         lines.append('    </vehicle>')
     lines.append('</routes>')

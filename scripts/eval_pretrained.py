@@ -21,7 +21,6 @@ from converters.geometry.drivable import drivable_area
 from scorp_sumo.dynamics import from_frame
 from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
 from scorp_sumo.planner import Planner
-from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import build_context
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.train.data import BundleDataset, bundle_folders, scene_config
@@ -52,11 +51,12 @@ def open_loop(planner: Planner, folders: list[Path], samples: int) -> tuple[floa
 def episode(planner: Planner, folder: Path, seed: int) -> dict[str, float]:
     """One closed-loop episode; the metrics of scorp_sumo.metrics.episode_metrics."""
     cfg = planner.config
-    config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=8.0)
+    config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=8.0,
+                       polyline_points=cfg.num_points)
     scene = scene_config(cfg)
     with CoSim(ScenarioSource.from_bundle(folder), config) as sim:
         snap = sim.reset()
-        roadmap = RoadMap.from_net(sim.source.net, width=cfg.num_points)
+        roadmap = sim.roadmap
         road = OffroadMap.build(drivable_area(sim.net))
         a = len(sim.cav_ids)
         snaps = [snap]

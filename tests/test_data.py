@@ -12,7 +12,6 @@ import torch
 from converters.convert import Configs, ConvertConfig, convert_all
 from scorp_sumo.bundle import load_bundle
 from scorp_sumo.planner import get_preset
-from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import build_context
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.train.data import BatchedBundles, BundleDataset, in_sumo, track_keys
@@ -65,7 +64,8 @@ def _live(folder: Path, dataset: BundleDataset, index: int, atol: float) -> np.n
     keys = track_keys(bundle)[chosen]
     controlled = offline.agent_controlled[0, : len(chosen)].numpy()
     cavs = ",".join(keys[controlled])
-    with CoSim(ScenarioSource.from_bundle(folder), SimConfig(cavs=cavs, max_cavs=SMALL.num_agents)) as sim:
+    with CoSim(ScenarioSource.from_bundle(folder), SimConfig(cavs=cavs, max_cavs=SMALL.num_agents,
+                                                                   polyline_points=SMALL.num_points)) as sim:
         snap = sim.reset()
         assert snap.time == pytest.approx(bundle.begin_time)
         assert list(sim.cav_ids) == list(keys[controlled])
@@ -75,7 +75,7 @@ def _live(folder: Path, dataset: BundleDataset, index: int, atol: float) -> np.n
         assert all(k in rows for k in keys[~later])
         assert not controlled[later].any()
         live_chosen = np.array([rows[k] for k in keys[~later]])
-        roadmap = RoadMap.from_net(sim.source.net, width=SMALL.num_points)
+        roadmap = sim.roadmap
         live, _ = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), dataset.config,
                                 chosen=live_chosen)
     both = np.flatnonzero(~later)

@@ -62,12 +62,16 @@ class SimConfig:
     match_threshold_m: float = field(default=100.0, metadata={
         "help": "moveToXY: a CAV farther than this from every lane leaves the network (and is lost)"})
     log_dir: str = field(default="", metadata={"help": "folder for SUMO's message logs (default: a temp folder)"})
+    polyline_points: int = field(default=30, metadata={
+        "help": "points per map polyline of the road map (the planner preset's M_w)"})
 
     def __post_init__(self) -> None:
         if self.step_length <= 0 or self.episode_seconds <= 0:
             raise ValueError("SimConfig: step_length and episode_seconds must be > 0")
         if self.cav_selection not in CAV_SELECTIONS:
             raise ValueError(f"SimConfig.cav_selection must be one of {CAV_SELECTIONS}, got {self.cav_selection!r}")
+        if self.polyline_points < 2:
+            raise ValueError(f"SimConfig.polyline_points must be >= 2, got {self.polyline_points}")
         if self.max_cavs < 1 or self.cav_radius_m <= 0 or self.area_radius_m <= 0 or self.start_time < 0:
             raise ValueError("SimConfig: max_cavs >= 1, cav_radius_m and area_radius_m > 0, start_time >= 0")
 
@@ -155,7 +159,7 @@ class CoSim:
     def __init__(self, source: ScenarioSource, config: SimConfig = SimConfig()) -> None:
         self.source, self.config = source, config
         self.net = sumolib.net.readNet(str(source.net), withInternal=True)
-        self.roadmap = RoadMap.from_net(self.net)
+        self.roadmap = RoadMap.from_net(self.net, width=config.polyline_points)
         self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
         self._log_dir.mkdir(parents=True, exist_ok=True)
         self._state_file = str(self._log_dir / f"branch-{os.getpid()}.xml")

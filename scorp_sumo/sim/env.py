@@ -27,6 +27,13 @@ class EnvConfig:
     scene: SceneConfig = SceneConfig()
     max_step_m: float = 2.0  # progress normaliser: metres per 0.1 s step that earn the full reward
 
+    def __post_init__(self) -> None:
+        if self.sim.polyline_points != self.scene.points_per_polyline:
+            raise ValueError(f"EnvConfig: sim.polyline_points ({self.sim.polyline_points}) must equal "
+                             f"scene.points_per_polyline ({self.scene.points_per_polyline})")
+        if self.max_step_m <= 0:
+            raise ValueError("EnvConfig.max_step_m must be > 0")
+
 
 class ScorpEnv:
     """One scenario, one process (libsumo): reset → step → ... until truncated (time) or terminated."""
