@@ -108,9 +108,10 @@ class Snapshot:
 class BranchResult:
     """What G candidate chunks did over the horizon H, the background reacting to each.
 
-    cav: (G, H, A, 4) x, y, heading, speed of the CAVs; cav_valid (G, H, A). Everyone else, padded to
-    the largest count: others (G, H, B, 5) boxes x, y, heading, length, width; others_kind (G, H, B);
-    others_valid (G, H, B). cav_size (A, 2): length, width.
+    cav: (G, H, A, 4) x, y, heading, speed of the CAVs; cav_valid (G, H, A). Everyone else in the
+    simulation (every SUMO vehicle and replayed agent, not only those in the area), padded to the largest
+    count: others (G, H, B, 5) boxes x, y, heading, length, width; others_kind (G, H, B); others_valid
+    (G, H, B). cav_size (A, 2): length, width.
     """
 
     cav: np.ndarray
@@ -170,12 +171,7 @@ class CoSim:
         self._saved_lost: set[str] = set()
         self._cav_lost: set[str] = set()
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
-        bundle = source.bundle
-        t = bundle.tracks if bundle else None
-        self._replay_index = np.concatenate([t.where("replay"), t.where("parked")]) if t else np.zeros(0, np.int64)
-        self._replay_ids = [f"log{int(t.ids[i])}" for i in self._replay_index] if t else []
-        self._replay_kind = np.array([_WOMD_KIND.get(int(t.object_type[i]), len(AGENT_TYPES) - 1)
-                                      for i in self._replay_index], np.float64) if t else np.zeros(0)
+        self._replay_steps = _replay_table(source.bundle)
 
     # --- lifecycle ------------------------------------------------------------------------------
 
@@ -245,19 +241,23 @@ class CoSim:
                                 _VCLASS_KIND.get(vclass, 0))
         return self._sizes[vid]
 
-    def snapshot(self) -> Snapshot:
-        """Every agent in the area: CAVs, SUMO vehicles near them, and the log's replayed agents."""
+    def _read(self) -> tuple[list[str], np.ndarray, np.ndarray]:
+        """One getter pass: ids (CAVs first, kept when lost), (N, 7) raw rows front x, front y, SUMO angle,
+        speed, length, width, kind, and validity (N,)."""
         present = libsumo.vehicle.getIDList()
         gone = self._cav_lost | (set(self.cav_ids) - set(present))
         cavs = set(self.cav_ids)
-        # CAV rows first (kept when lost, invalid), then every other SUMO vehicle; one getter pass.
         ids = [*self.cav_ids, *(v for v in present if v not in cavs)]
         live = [v not in gone for v in ids]
         raw = np.array([(*libsumo.vehicle.getPosition(v), libsumo.vehicle.getAngle(v), libsumo.vehicle.getSpeed(v),
                          *self._size(v)) if ok else (0.0, 0.0, 0.0, 0.0, *self._sizes.get(v, (4.5, 1.9, 0)))
                         for v, ok in zip(ids, live, strict=True)], np.float64).reshape(-1, 7)
+        return ids, raw, np.array(live, bool)
+
+    def snapshot(self) -> Snapshot:
+        """Every agent in the area: CAVs, SUMO vehicles near them, and the log's replayed agents."""
+        ids, raw, valid = self._read()
         x, y, heading = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
-        valid = np.array(live, bool)
         n_cav, n_sumo = len(self.cav_ids), len(ids) - len(self.cav_ids)
         replay_ids, replay = self._replay()
         if replay_ids:
@@ -288,15 +288,7 @@ class CoSim:
     def _replay(self) -> tuple[list[str], np.ndarray]:
         """Agents the log replays at this step (pedestrians, cyclists, parked and unroutable vehicles):
         their ids and (R, 7) rows x, y, heading, speed, length, width, kind."""
-        k = self.step_index
-        if not self._replay_ids or not 0 <= k < self.source.bundle.num_steps:
-            return [], np.zeros((0, 7))
-        t = self.source.bundle.tracks
-        present = t.valid[self._replay_index, k]
-        i = self._replay_index[present]
-        rows = np.stack([t.x[i, k], t.y[i, k], t.heading[i, k], np.hypot(t.vx[i, k], t.vy[i, k]),
-                         t.length[i, k], t.width[i, k], self._replay_kind[present]], axis=1)
-        return [self._replay_ids[j] for j in np.flatnonzero(present)], rows
+        return self._replay_steps.get(self.step_index, ([], np.zeros((0, 7))))
 
     # --- CAVs -----------------------------------------------------------------------------------
 
@@ -442,13 +434,20 @@ class CoSim:
         g_count, a_count = candidates.shape[:2]
         if a_count != len(self.cav_ids):
             raise ValueError(f"branch: candidates plan {a_count} CAVs, the episode has {len(self.cav_ids)}")
-        rows: list[list[Snapshot]] = []
+        steps: list[list[tuple[np.ndarray, np.ndarray, int]]] = []
         for g in range(g_count):
             # Every candidate starts from the loaded state (saved with 6 decimals), the first one
             # too, so that the same candidate gives bit-identical rollouts whatever its index.
             self._load(state_file, lost)
-            rows.append(self.execute(candidates[g]))
-        return _stack_branches(rows, a_count)
+            row = []
+            for h in range(candidates.shape[2]):
+                self.step(candidates[g, :, h])
+                _, raw, valid = self._read()
+                _, replay = self._replay()
+                row.append((np.concatenate([raw, replay]), np.concatenate([valid, np.ones(len(replay), bool)]),
+                            len(raw)))
+            steps.append(row)
+        return _stack_branches(steps, a_count)
 
     def _load(self, state_file: str, lost: set[str]) -> None:
         self._guard(lambda: libsumo.simulation.loadState(state_file))
@@ -491,23 +490,40 @@ class CoSim:
         return out, valid
 
 
-def _stack_branches(rows: list[list[Snapshot]], a_count: int) -> BranchResult:
-    g_count, horizon = len(rows), len(rows[0])
-    b_max = max((len(s.ids) - a_count for r in rows for s in r), default=0)
-    cav = np.zeros((g_count, horizon, a_count, 4))
-    cav_valid = np.zeros((g_count, horizon, a_count), bool)
-    others = np.zeros((g_count, horizon, b_max, 5))
-    kind = np.zeros((g_count, horizon, b_max), np.int64)
-    others_valid = np.zeros((g_count, horizon, b_max), bool)
-    size = np.zeros((a_count, 2))
-    for g, row in enumerate(rows):
-        for h, snap in enumerate(row):
-            a = snap.agents
-            cav[g, h] = np.stack([a.x[:a_count], a.y[:a_count], a.heading[:a_count], a.speed[:a_count]], axis=1)
-            cav_valid[g, h] = a.valid[:a_count]
-            size = np.stack([a.length[:a_count], a.width[:a_count]], axis=1)
-            n = len(snap.ids) - a_count
-            others[g, h, :n] = snap.boxes()[a_count:]
-            kind[g, h, :n] = a.kind[a_count:]
-            others_valid[g, h, :n] = a.valid[a_count:]
-    return BranchResult(cav, cav_valid, size, others, kind, others_valid)
+def _replay_table(bundle: Bundle | None) -> dict[int, tuple[list[str], np.ndarray]]:
+    """Per log step, the replayed agents' ids and (R, 7) rows x, y, heading, speed, length, width, kind
+    (built once: the log does not change)."""
+    if bundle is None:
+        return {}
+    t = bundle.tracks
+    index = np.concatenate([t.where("replay"), t.where("parked")])
+    ids = [f"log{int(t.ids[i])}" for i in index]
+    kind = np.array([_WOMD_KIND.get(int(t.object_type[i]), len(AGENT_TYPES) - 1) for i in index], np.float64)
+    table = {}
+    for k in range(bundle.num_steps):
+        present = t.valid[index, k]
+        i = index[present]
+        rows = np.stack([t.x[i, k], t.y[i, k], t.heading[i, k], np.hypot(t.vx[i, k], t.vy[i, k]),
+                         t.length[i, k], t.width[i, k], kind[present]], axis=1)
+        table[k] = ([ids[j] for j in np.flatnonzero(present)], rows)
+    return table
+
+
+def _stack_branches(steps: list[list[tuple[np.ndarray, np.ndarray, int]]], a_count: int) -> BranchResult:
+    """Per candidate and step: (N, 7) raw rows, validity (N,), and how many leading rows are SUMO vehicles
+    (front bumper and SUMO angle; the replayed agents after them are centred already) → one padded
+    BranchResult, poses converted in one vectorised pass."""
+    g_count, horizon = len(steps), len(steps[0])
+    n_max = max(raw.shape[0] for row in steps for raw, _, _ in row)
+    raw = np.zeros((g_count, horizon, n_max, 7))
+    valid = np.zeros((g_count, horizon, n_max), bool)
+    sumo = np.zeros((g_count, horizon, n_max), bool)  # rows whose pose is SUMO's front bumper and angle
+    for g, row in enumerate(steps):
+        for h, (r, v, n_sumo) in enumerate(row):
+            raw[g, h, : len(r)], valid[g, h, : len(v)], sumo[g, h, :n_sumo] = r, v, True
+    x, y, heading = from_sumo(raw[..., 0], raw[..., 1], raw[..., 2], raw[..., 4])
+    x, y, heading = (np.where(sumo, a, b) for a, b in ((x, raw[..., 0]), (y, raw[..., 1]), (heading, raw[..., 2])))
+    boxes = np.stack([x, y, heading, raw[..., 4], raw[..., 5]], axis=-1)  # (G, H, N, 5)
+    cav = np.concatenate([boxes[:, :, :a_count, :3], raw[:, :, :a_count, 3:4]], axis=-1)
+    return BranchResult(cav, valid[:, :, :a_count], raw[0, 0, :a_count, 4:6].copy(), boxes[:, :, a_count:],
+                        raw[:, :, a_count:, 6].astype(np.int64), valid[:, :, a_count:])
