@@ -272,12 +272,15 @@ class CoSim:
         if anchors.size and len(ids) > n_cav:
             d = np.hypot(x[n_cav:, None] - anchors[:, 0], y[n_cav:, None] - anchors[:, 1]).min(axis=1)
             keep[n_cav:] = d <= self.config.area_radius_m
-        rows = np.flatnonzero(keep)
+        if not keep.all():
+            rows = np.flatnonzero(keep)
+            ids = [ids[i] for i in rows.tolist()]
+            x, y, heading, raw, valid, source = x[rows], y[rows], heading[rows], raw[rows], valid[rows], source[rows]
         agents = AgentArrays(
-            x=x[rows], y=y[rows], heading=heading[rows], speed=raw[rows, 3], length=raw[rows, 4],
-            width=raw[rows, 5], kind=raw[rows, 6].astype(np.int64), controlled=rows < n_cav, valid=valid[rows])
+            x=x, y=y, heading=heading, speed=raw[:, 3], length=raw[:, 4], width=raw[:, 5],
+            kind=raw[:, 6].astype(np.int64), controlled=np.arange(len(ids)) < n_cav, valid=valid)
         tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
-        return Snapshot(self.time, tuple(ids[i] for i in rows.tolist()), agents, source[rows], tls)
+        return Snapshot(self.time, tuple(ids), agents, source, tls)
 
     def _vehicle_pose(self, vid: str) -> tuple[float, float, float]:
         """Box centre and heading of one SUMO vehicle."""
