@@ -66,15 +66,22 @@ def _stat(stats: ET.Element | None, tag: str, attribute: str) -> int:
     return int(node.get(attribute, 0)) if node is not None else 0
 
 
-def sumocfg_xml(net: str, routes: str, begin: float, end: float, step: float, seed: int) -> str:
-    """A .sumocfg that plain sumo / sumo-gui open: research defaults (no teleports, collision warnings)."""
+def sumocfg_xml(net: str, routes: str, begin: float, end: float, step: float, seed: int, load_state: str = "",
+                state_offset: float = 0.0, comment: str = "") -> str:
+    """A .sumocfg that plain sumo / sumo-gui open: research defaults (no teleports, collision warnings).
+
+    ``load_state``: a saved SUMO state to start from, its times shifted by ``state_offset`` seconds.
+    """
+    state = (f'        <load-state value="{load_state}"/>\n'
+             f'        <load-state.offset value="{state_offset:.2f}"/>\n') if load_state else ""
+    note = f"    <!-- {comment} -->\n" if comment else ""
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" \
 xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
     <input>
         <net-file value="{net}"/>
         <route-files value="{routes}"/>
-    </input>
+{state}    </input>
     <time>
         <begin value="{begin:.2f}"/>
         <end value="{end:.2f}"/>
@@ -89,5 +96,5 @@ xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
     <random_number>
         <seed value="{seed}"/>
     </random_number>
-</configuration>
+{note}</configuration>
 """

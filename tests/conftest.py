@@ -5,6 +5,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+# A planner far smaller than the `small` preset, for fast tests of the machinery.
+TINY_PLANNER = dict(name="tiny", num_agents=4, num_polylines=24, num_points=10, num_lights=2, plan_steps=20, dim=32,
+                    heads=2, encoder_layers=1, encoder_knn=12, denoiser_rounds=1, cross_knn=12, mixer_tokens=8,
+                    mixer_token_hidden=16, mixer_channel_hidden=32)
 REAL_WOMD = ROOT.parent / "shared" / "womd" / "motion_data_one_scenario.tfrecord"
 BUNDLED_WOMD = ROOT / "networks" / "womd"
 
@@ -15,3 +19,14 @@ def real_record() -> Path:
     if not REAL_WOMD.is_file():
         pytest.skip(f"real WOMD record not found at {REAL_WOMD}")
     return REAL_WOMD
+
+
+@pytest.fixture(scope="module")
+def one_thread():
+    """One intra-op torch thread: on a shared 2-core machine, OpenMP spin-waiting makes 2 threads ~10x slower."""
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)

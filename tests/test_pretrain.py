@@ -12,18 +12,10 @@ from scorp_sumo.planner import CheckpointError, Planner, get_preset, load_checkp
 from scorp_sumo.train import SyntheticSceneDataset, TrainConfig, TrainingError, train
 from scorp_sumo.train.pretrain import add_pretrain_parser, lr_factor
 
-TINY = get_preset("small", name="tiny", num_agents=4, num_polylines=24, num_points=10, num_lights=2, plan_steps=20,
-                  dim=32, heads=2, encoder_layers=1, encoder_knn=12, denoiser_rounds=1, cross_knn=12,
-                  mixer_tokens=8, mixer_token_hidden=16, mixer_channel_hidden=32)
+from conftest import TINY_PLANNER
 
-
-@pytest.fixture(autouse=True, scope="module")
-def one_thread():
-    """One intra-op thread: on a shared 2-core machine, OpenMP spin-waiting makes 2 threads ~10x slower."""
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(threads)
+TINY = get_preset("small", **TINY_PLANNER)
+pytestmark = pytest.mark.usefixtures("one_thread")
 
 
 def tiny_run(tmp_path, steps: int, **kw) -> TrainConfig:

@@ -37,6 +37,7 @@ from converters.bundle_format import (
     write_atomically,
     write_json,
 )
+from converters.sumo_run import sumocfg_xml
 from scorp_sumo.config import add_config_arguments, config_from_args
 
 STATE_FILE = "state.xml"
@@ -249,8 +250,11 @@ class _Window:
         (folder / STATE_FILE).write_text(_FLOW_STATE.sub("", state.read_text()))
         later = [i for i in range(n) if self.first[i] > k]
         (folder / FILES["routes"]).write_text(self._routes_xml(later))
-        (folder / FILES["sumocfg"]).write_text(_sumocfg_xml(k * dt, (s - 1) * dt, dt, job.seed, job.scale,
-                                                            self.time_offset))
+        # Starts at the current step from the saved state (times shifted by the recording's offset).
+        (folder / FILES["sumocfg"]).write_text(sumocfg_xml(
+            FILES["net"], FILES["routes"], k * dt, (s - 1) * dt, dt, job.seed, load_state=STATE_FILE,
+            state_offset=self.time_offset,
+            comment=f"demand factor of the recorded run: {job.scale:g} (the saved state holds its vehicles)"))
         sdc = np.arange(n) == self.sdc
         heading = self.state[..., 2]
         speed = self.state[..., 3]
@@ -317,38 +321,6 @@ class _Window:
             lines.append("    </vehicle>")
         lines.append("</routes>")
         return "\n".join(lines) + "\n"
-
-
-def _sumocfg_xml(begin: float, end: float, step: float, seed: int, scale: float, offset: float) -> str:
-    """Starts at the current step from the saved state (times shifted by ``offset``)."""
-    return f"""<?xml version="1.0" encoding="UTF-8"?>
-<configuration>
-    <input>
-        <net-file value="{FILES['net']}"/>
-        <route-files value="{FILES['routes']}"/>
-        <load-state value="{STATE_FILE}"/>
-        <load-state.offset value="{offset:.2f}"/>
-    </input>
-    <time>
-        <begin value="{begin:.2f}"/>
-        <end value="{end:.2f}"/>
-        <step-length value="{step:.2f}"/>
-    </time>
-    <processing>
-        <time-to-teleport value="-1"/>
-        <collision.action value="warn"/>
-        <collision.check-junctions value="true"/>
-        <collision.mingap-factor value="0"/>
-    </processing>
-    <random_number>
-        <seed value="{seed}"/>
-    </random_number>
-    <report>
-        <no-warnings value="true"/>
-    </report>
-    <!-- demand factor of the recorded run: {scale:g} (the saved state already holds its vehicles) -->
-</configuration>
-"""
 
 
 def generate(scenarios: list[Path], out: Path, config: GenerateConfig, progress: bool = True) -> list[str]:
