@@ -265,7 +265,9 @@ def test_env_speaks_the_gymnasium_five_tuple(bundles: dict[str, Path]) -> None:
             out = env.step(np.zeros((n, 10, 2)))
             assert len(out) == 5
             obs, reward, terminated, truncated, info = out
-            assert isinstance(reward, float) and reward >= 0.0
+            assert isinstance(reward, float) and math.isfinite(reward)
+            assert set(info["reward_terms"]) >= {"collision", "offroad", "efficiency"}
+            assert info["reward_terms"]["efficiency"].shape == (n,) and (info["reward_terms"]["efficiency"] >= 0).all()
             done = terminated or truncated
             steps += 1
         assert steps == 8 and truncated

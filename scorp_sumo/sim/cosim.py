@@ -11,6 +11,7 @@ the new state is read back with plain getters.
 
 from __future__ import annotations
 
+import itertools
 import os
 import tempfile
 from dataclasses import dataclass, field
@@ -338,6 +339,28 @@ class CoSim:
                 libsumo.vehicle.setLaneChangeMode(vid, 0)
                 self._size(vid)
         self._cav_length = np.array([self._sizes.get(v, (4.5,))[0] for v in self.cav_ids])
+
+    def route_polyline(self, vid: str) -> np.ndarray:
+        """(P, 2) centre line of a vehicle's SUMO route from its current lane on, junction lanes included."""
+        route = libsumo.vehicle.getRoute(vid)
+        lane = max(libsumo.vehicle.getLaneIndex(vid), 0)
+        start = max(libsumo.vehicle.getRouteIndex(vid), 0)
+        points: list[tuple[float, float]] = []
+        current = route[start]
+        for a, b in itertools.pairwise(route[start:]):
+            cons = self.net.getEdge(a).getConnections(self.net.getEdge(b))
+            if not cons:
+                break
+            con = next((c for c in cons if c.getFromLane().getIndex() == lane), cons[0])
+            points += [p[:2] for p in con.getFromLane().getShape()]
+            if con.getViaLaneID():
+                points += [p[:2] for p in self.net.getLane(con.getViaLaneID()).getShape()]
+            current, lane = b, con.getToLane().getIndex()
+        lanes = self.net.getEdge(current).getLanes()
+        points += [p[:2] for p in lanes[min(lane, len(lanes) - 1)].getShape()]
+        xy = np.array(points, np.float64)
+        keep = np.r_[True, np.linalg.norm(np.diff(xy, axis=0), axis=1) > 1e-6]
+        return xy[keep]
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""

@@ -6,33 +6,37 @@
 
 Actions are CAV control chunks (acceleration m/s², yaw rate rad/s) for the CAVs in
 ``info["cav_ids"]`` order, executed through the planner's dynamics; T is usually T_a = 10 (one
-replanning period). The reward is, until the planner-reward issue lands, the progress term alone:
-the CAVs' mean forward displacement over the chunk divided by ``max_step_m`` × T.
+replanning period). The reward is the paper's dense planning reward R_ENV
+(`scorp_sumo.metrics.planning_reward`: collision, off-road and progress terms, weighted
+8 / 1 / 4 by default) over the executed chunk, with the background as SUMO drove it;
+``info["reward_terms"]`` has the per-CAV terms.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import dataclasses
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from scorp_sumo.scene import SceneConfig, SceneContext, build_context
+from converters.geometry.drivable import drivable_area
+from converters.geometry.road_edges import RoadEdgeIndex
+from scorp_sumo.metrics import OffroadMap, RewardConfig, Routes, planning_reward
+from scorp_sumo.scene import SceneConfig, SceneContext, build_context, select_agents
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, Snapshot
 
 
 @dataclass(frozen=True)
 class EnvConfig:
-    sim: SimConfig = SimConfig()
-    scene: SceneConfig = SceneConfig()
-    max_step_m: float = 2.0  # progress normaliser: metres per 0.1 s step that earn the full reward
+    sim: SimConfig = field(default_factory=SimConfig)
+    scene: SceneConfig = field(default_factory=SceneConfig)
+    reward: RewardConfig = field(default_factory=RewardConfig)  # its horizon is set to each chunk's length
 
     def __post_init__(self) -> None:
         if self.sim.polyline_points != self.scene.points_per_polyline:
             raise ValueError(f"EnvConfig: sim.polyline_points ({self.sim.polyline_points}) must equal "
                              f"scene.points_per_polyline ({self.scene.points_per_polyline})")
-        if self.max_step_m <= 0:
-            raise ValueError("EnvConfig.max_step_m must be > 0")
 
 
 class ScorpEnv:
@@ -42,20 +46,26 @@ class ScorpEnv:
         source = scenario if isinstance(scenario, ScenarioSource) else ScenarioSource.open(scenario)
         self.config = config
         self.sim = CoSim(source, config.sim)
+        edges = source.bundle.map.polylines("road_edge") if source.bundle else []
+        # The drivable area once per scenario: SUMO lanes and junctions, plus the WOMD road edges where present.
+        self.road = OffroadMap.build(drivable_area(self.sim.net),
+                                     road_edges=RoadEdgeIndex.from_polylines(edges) if edges else None)
+        self.routes: Routes | None = None
         self._start = 0.0
         self._last: Snapshot | None = None
 
     def observe(self, snapshot: Snapshot) -> SceneContext:
         lights = self.sim.roadmap.tl_states(snapshot.tls_states)
         context, _ = build_context(snapshot.agents, self.sim.roadmap, lights, self.config.scene,
-                                   chosen=_chosen(snapshot, self.config.scene.num_agents))
+                                   chosen=select_agents(snapshot.agents, self.config.scene.num_agents))
         return context
 
     def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[SceneContext, dict]:
         del options  # no reset options yet; accepted for the Gymnasium signature
         snap = self.sim.reset(seed)
+        self.routes = Routes.from_polylines([self.sim.route_polyline(v) for v in self.sim.cav_ids])
         self._start, self._last = snap.time, snap
-        return self.observe(snap), self._info(snap, [])
+        return self.observe(snap), self._info(snap, [], {})
 
     def step(self, action: np.ndarray) -> tuple[SceneContext, float, bool, bool, dict]:
         controls = np.asarray(action, np.float64)
@@ -65,30 +75,31 @@ class ScorpEnv:
         snaps = self.sim.execute(self.sim.plan_from_controls(controls))
         after = snaps[-1]
         self._last = after
-        reward = _progress(before, after, self.config.max_step_m * controls.shape[1])
+        reward = chunk_reward([before, *snaps], self.routes, self.road,
+                              dataclasses.replace(self.config.reward, horizon=len(snaps)))
         terminated = not after.agents.valid[: after.num_cavs].any()  # every CAV has left the map
         truncated = after.time - self._start >= self.config.sim.episode_seconds - 1e-6
-        return self.observe(after), reward, terminated, truncated, self._info(after, snaps)
+        terms = {k: v[0] for k, v in reward.terms.items()}
+        return self.observe(after), float(reward.total[0]), terminated, truncated, self._info(after, snaps, terms)
 
-    def _info(self, snap: Snapshot, snaps: list[Snapshot]) -> dict:
-        return {"time": snap.time, "cav_ids": self.sim.cav_ids, "snapshot": snap, "snapshots": snaps}
+    def _info(self, snap: Snapshot, snaps: list[Snapshot], terms: dict) -> dict:
+        return {"time": snap.time, "cav_ids": self.sim.cav_ids, "snapshot": snap, "snapshots": snaps,
+                "reward_terms": terms}
 
     def close(self) -> None:
         self.sim.close()
 
 
-def _chosen(snapshot: Snapshot, limit: int) -> np.ndarray:
-    """Rows for the scene: the valid CAVs first, then the nearest others (`select_agents` order)."""
-    from scorp_sumo.scene import select_agents
-
-    return select_agents(snapshot.agents, limit)
-
-
-def _progress(before: Snapshot, after: Snapshot, scale: float) -> float:
-    n = before.num_cavs
-    a, b = before.agents, after.agents
-    ok = a.valid[:n] & b.valid[:n]
-    if not ok.any():
-        return 0.0
-    forward = (b.x[:n] - a.x[:n]) * np.cos(a.heading[:n]) + (b.y[:n] - a.y[:n]) * np.sin(a.heading[:n])
-    return float(np.clip(forward[ok] / scale, 0.0, None).mean())
+def chunk_reward(snaps: list[Snapshot], routes: Routes, road: OffroadMap | None, config: RewardConfig):
+    """R_ENV of the CAVs over consecutive snapshots (the first one is the state before the chunk)."""
+    n = snaps[0].num_cavs
+    b = max(len(s.ids) - n for s in snaps)
+    t = len(snaps)
+    boxes, speed, valid = np.zeros((1, n, t, 5)), np.zeros((1, n, t)), np.zeros((1, n, t), bool)
+    others, others_valid = np.zeros((1, b, t, 5)), np.zeros((1, b, t), bool)
+    for k, snap in enumerate(snaps):
+        every = snap.boxes()
+        boxes[0, :, k], speed[0, :, k], valid[0, :, k] = every[:n], snap.agents.speed[:n], snap.agents.valid[:n]
+        m = len(snap.ids) - n
+        others[0, :m, k], others_valid[0, :m, k] = every[n:], snap.agents.valid[n:]
+    return planning_reward(boxes, speed, valid, others, others_valid, routes, road, config)
