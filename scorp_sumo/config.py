@@ -34,7 +34,7 @@ def add_config_arguments(parser: argparse.ArgumentParser, cls: type, prefix: str
         kind = _scalar_type(hints[f.name])
         default = f.default if f.default is not dataclasses.MISSING else f.default_factory()  # type: ignore[misc]
         flag = "--" + (prefix + f.name).replace("_", "-")
-        text = f.metadata.get("help", "")
+        text = f.metadata.get("help", "").replace("%", "%%")  # argparse %-formats help texts
         if kind is bool:
             group.add_argument(flag, dest=prefix + f.name, action=argparse.BooleanOptionalAction,
                                default=default, help=text)

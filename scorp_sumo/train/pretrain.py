@@ -37,8 +37,9 @@ from scorp_sumo.scene import SceneContext
 from scorp_sumo.train.data import BatchedBundles, BundleDataset, bundle_folders
 from scorp_sumo.train.synthetic import SyntheticSceneDataset
 
-# The paper's warm-up / decay period (steps); the small preset trains for far fewer steps.
+# The paper's warm-up / decay period (steps) and decay factor; the small preset trains for far fewer steps.
 SCHEDULE_PERIOD = {"paper": 3000, "small": 100}
+SCHEDULE_DECAY = {"paper": 0.02, "small": 0.98}
 
 
 @dataclass(frozen=True)
@@ -51,7 +52,9 @@ class TrainConfig:
     weight_decay: float = field(default=0.01, metadata={"help": "AdamW weight decay"})
     warmup_steps: int | None = field(default=None, metadata={"help": "linear warm-up (default: 3000, small 100)"})
     decay_every: int | None = field(default=None, metadata={"help": "decay period after warm-up (default: as warm-up)"})
-    lr_decay: float = field(default=0.98, metadata={"help": "learning-rate factor applied every decay period"})
+    lr_decay: float | None = field(default=None, metadata={
+        "help": "learning-rate factor applied every decay period (default: the paper's 0.02 for the paper "
+                "preset; 0.98 for small, whose short CPU runs would stall at 2 % of the rate)"})
     grad_clip: float = field(default=1.0, metadata={"help": "gradient-norm clip"})
     seed: int = field(default=0, metadata={"help": "seed of weights, noise and synthetic data"})
     out: str = field(default="runs/pretrain", metadata={"help": "folder for last.pt, log.csv (and TensorBoard)"})
@@ -80,11 +83,14 @@ class TrainConfig:
             value = getattr(self, name)
             if value is not None and value < 1:
                 raise ValueError(f"TrainConfig.{name} must be >= 1, got {value}")
-        if self.lr <= 0 or self.weight_decay < 0 or self.grad_clip <= 0 or not 0 < self.lr_decay <= 1:
+        if self.lr <= 0 or self.weight_decay < 0 or self.grad_clip <= 0 or not 0 < self.decay() <= 1:
             raise ValueError("TrainConfig: need lr > 0, weight_decay >= 0, grad_clip > 0, 0 < lr_decay <= 1")
 
     def planner_config(self) -> PlannerConfig:
         return get_preset(self.preset, adaln=self.adaln)
+
+    def decay(self) -> float:
+        return self.lr_decay if self.lr_decay is not None else SCHEDULE_DECAY.get(self.preset, 0.02)
 
     def schedule(self) -> tuple[int, int]:
         period = SCHEDULE_PERIOD.get(self.preset, 3000)
@@ -233,7 +239,7 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
             save_checkpoint(checkpoint_path, {
                 "config": pcfg.to_dict(), "model": core.state_dict(), "normalizer": normalizer.to_dict(),
                 "step": step, "optimizer": optimizer.state_dict(), "rng": [s.cpu() for s in states],
-                "schedule": {"lr": config.lr, "warmup": warmup, "decay_every": decay_every, "decay": config.lr_decay},
+                "schedule": {"lr": config.lr, "warmup": warmup, "decay_every": decay_every, "decay": config.decay()},
                 "train_config": dataclasses.asdict(config)})
 
     writer = None
@@ -262,7 +268,7 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
         batches = _batches(data, start, rank, world)
         for step in range(start, config.steps):
             ctx = next(batches).to(device)
-            lr = config.lr * lr_factor(step, warmup, decay_every, config.lr_decay)
+            lr = config.lr * lr_factor(step, warmup, decay_every, config.decay())
             for group in optimizer.param_groups:
                 group["lr"] = lr
             with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
