@@ -167,7 +167,8 @@ class CoSim:
         self._state_file = str(self._log_dir / f"branch-{os.getpid()}.xml")
         self._sizes: dict[str, tuple[float, float, int]] = {}
         self._running = False
-        self.cav_ids: tuple[str, ...] = ()
+        self._cav_ids: tuple[str, ...] = ()
+        self._cav_set: set[str] = set()
         self._cav_length = np.zeros(0)
         self._saved_lost: set[str] = set()
         self._cav_lost: set[str] = set()
@@ -210,6 +211,15 @@ class CoSim:
         return self.snapshot()
 
     @property
+    def cav_ids(self) -> tuple[str, ...]:
+        """The SUMO ids of the CAVs, in the order of every CAV array."""
+        return self._cav_ids
+
+    @cav_ids.setter
+    def cav_ids(self, ids: tuple[str, ...]) -> None:
+        self._cav_ids, self._cav_set = tuple(ids), set(ids)
+
+    @property
     def running(self) -> bool:
         return self._running
 
@@ -246,12 +256,20 @@ class CoSim:
         """One getter pass: ids (CAVs first, kept when lost), (N, 7) raw rows front x, front y, SUMO angle,
         speed, length, width, kind, and validity (N,)."""
         present = libsumo.vehicle.getIDList()
-        gone = self._cav_lost | (set(self.cav_ids) - set(present))
-        cavs = set(self.cav_ids)
+        cavs = self._cav_set
         ids = [*self.cav_ids, *(v for v in present if v not in cavs)]
+        position, angle, speed = libsumo.vehicle.getPosition, libsumo.vehicle.getAngle, libsumo.vehicle.getSpeed
+        if not self._cav_lost and len(ids) == len(present):  # every CAV is there: no masking needed
+            sizes = self._sizes
+            for v in ids:
+                if v not in sizes:
+                    self._size(v)
+            raw = np.array([(*position(v), angle(v), speed(v), *sizes[v]) for v in ids], np.float64).reshape(-1, 7)
+            return ids, raw, np.ones(len(ids), bool)
+        gone = self._cav_lost | (cavs - set(present))
         live = [v not in gone for v in ids]
-        raw = np.array([(*libsumo.vehicle.getPosition(v), libsumo.vehicle.getAngle(v), libsumo.vehicle.getSpeed(v),
-                         *self._size(v)) if ok else (0.0, 0.0, 0.0, 0.0, *self._sizes.get(v, (4.5, 1.9, 0)))
+        raw = np.array([(*position(v), angle(v), speed(v), *self._size(v)) if ok
+                        else (0.0, 0.0, 0.0, 0.0, *self._sizes.get(v, (4.5, 1.9, 0)))
                         for v, ok in zip(ids, live, strict=True)], np.float64).reshape(-1, 7)
         return ids, raw, np.array(live, bool)
 
