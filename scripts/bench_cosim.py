@@ -4,7 +4,8 @@
 
 SCENARIO is a bundle folder or a .sumocfg (default: the bundled intersection scenario).
 (a) closed-loop stepping: CoSim.step + snapshot against a bare loop of the same moveToXY calls,
-    simulationStep and position/angle/speed getters for every vehicle (target: at most 1.3x);
+    simulationStep and position/angle/speed getters for every vehicle, best of 5 alternating runs
+    (target: at most 1.3x);
 (b) branching: one save + G=10 candidates x 40 steps, CoSim.branch against bare
     saveState/loadState/moveToXY/step/getter calls (target: at most 1.2x);
 (c) episode throughput with 1 and 2 worker processes (target: 1.7x on 2 cores).
@@ -60,23 +61,26 @@ def logged_signals(sim: CoSim) -> dict[str, str]:
     return {t: str(bundle.signals.tls_states[sim.step_index, j]) for j, t in enumerate(bundle.signals.tls_ids)}
 
 
-def bench_stepping(sim: CoSim, steps: int) -> tuple[float, float]:
-    sim.reset()
-    plan = constant_velocity(sim.cav_states()[0], steps)
-    t0 = time.perf_counter()
-    for t in range(steps):
-        sim.step(plan[:, t])
-        sim.snapshot()
-    ours = (time.perf_counter() - t0) / steps
-    sim.reset()
-    cavs = sim.cav_ids
-    lengths = [libsumo.vehicle.getLength(v) for v in cavs]
-    plan = constant_velocity(sim.cav_states()[0], steps)
-    t0 = time.perf_counter()
-    for t in range(steps):
-        bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
-    bare = (time.perf_counter() - t0) / steps
-    return ours, bare
+def bench_stepping(sim: CoSim, steps: int, rounds: int = 5) -> tuple[float, float]:
+    """Best of ``rounds`` alternating runs of each loop (the machine is shared: the minimum is the cost)."""
+    ours, bare = [], []
+    for _ in range(rounds):
+        sim.reset()
+        plan = constant_velocity(sim.cav_states()[0], steps)
+        t0 = time.perf_counter()
+        for t in range(steps):
+            sim.step(plan[:, t])
+            sim.snapshot()
+        ours.append((time.perf_counter() - t0) / steps)
+        sim.reset()
+        cavs = sim.cav_ids
+        lengths = [libsumo.vehicle.getLength(v) for v in cavs]
+        plan = constant_velocity(sim.cav_states()[0], steps)
+        t0 = time.perf_counter()
+        for t in range(steps):
+            bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
+        bare.append((time.perf_counter() - t0) / steps)
+    return min(ours), min(bare)
 
 
 def bench_branch(sim: CoSim, g: int, horizon: int, reps: int) -> tuple[float, float]:

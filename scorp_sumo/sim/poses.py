@@ -45,6 +45,7 @@ def to_sumo(x: np.ndarray, y: np.ndarray, heading: np.ndarray, length: np.ndarra
 def from_sumo(fx: np.ndarray, fy: np.ndarray, angle: np.ndarray, length: np.ndarray
               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(front x, front y, SUMO angle) → planner pose (centre x, centre y, heading)."""
-    heading = sumo_angle_to_heading(angle)
-    x, y = front_to_centre(np.asarray(fx, np.float64), np.asarray(fy, np.float64), heading, length)
-    return x, y, heading
+    h = np.radians(90.0 - np.asarray(angle, np.float64))
+    c, s = np.cos(h), np.sin(h)  # once for both the heading and the centre (this runs every step)
+    half = 0.5 * np.asarray(length)
+    return np.asarray(fx, np.float64) - half * c, np.asarray(fy, np.float64) - half * s, np.arctan2(s, c)
