@@ -286,13 +286,12 @@ class CoSim:
             valid = np.concatenate([valid, np.ones(len(replay_ids), bool)])
         source = np.repeat(np.array([0, 1, 2], np.int8), [n_cav, n_sumo, len(replay_ids)])
         # Keep the CAVs and whoever is within the area radius of a valid CAV.
-        anchors = np.stack([x[:n_cav][valid[:n_cav]], y[:n_cav][valid[:n_cav]]], axis=1)
-        keep = np.arange(len(ids)) < n_cav
-        if anchors.size and len(ids) > n_cav:
-            d = np.hypot(x[n_cav:, None] - anchors[:, 0], y[n_cav:, None] - anchors[:, 1]).min(axis=1)
-            keep[n_cav:] = d <= self.config.area_radius_m
-        if not keep.all():
-            rows = np.flatnonzero(keep)
+        cav_ok = valid[:n_cav]
+        cx, cy = (x[:n_cav], y[:n_cav]) if cav_ok.all() else (x[:n_cav][cav_ok], y[:n_cav][cav_ok])
+        dx, dy = x[n_cav:, None] - cx, y[n_cav:, None] - cy  # (N - A, A_valid)
+        near = (dx * dx + dy * dy <= self.config.area_radius_m ** 2).any(axis=1)
+        if not near.all():
+            rows = np.concatenate([np.arange(n_cav), n_cav + np.flatnonzero(near)])
             ids = [ids[i] for i in rows.tolist()]
             x, y, heading, raw, valid, source = x[rows], y[rows], heading[rows], raw[rows], valid[rows], source[rows]
         agents = AgentArrays(
