@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
+import shapely
 import sumolib
 
 from converters.agents import AgentConfig, AgentPlan, plan_agents
@@ -97,8 +98,6 @@ def log_fidelity(scenario: Scenario, plans: list[AgentPlan], net: sumolib.net.Ne
     else:
         out["offroad_pct_vs_road_edges"] = None
     area = drivable_area(net)
-    import shapely  # local: only this check needs the point-in-polygon test
-
     inside = shapely.contains_xy(area, corners[..., 0].ravel(), corners[..., 1].ravel()).reshape(-1, 4)
     out["offroad_pct_vs_sumo_lanes"] = round(100.0 * float((~inside.all(axis=1)).mean()), 3)
     return out

@@ -22,7 +22,7 @@ import numpy as np
 
 from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
-from scorp_sumo.metrics import OffroadMap, RewardConfig, Routes, planning_reward
+from scorp_sumo.metrics import OffroadMap, Reward, RewardConfig, Routes, planning_reward
 from scorp_sumo.scene import SceneConfig, SceneContext, build_context, select_agents
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, Snapshot
 
@@ -90,7 +90,7 @@ class ScorpEnv:
         self.sim.close()
 
 
-def chunk_reward(snaps: list[Snapshot], routes: Routes, road: OffroadMap | None, config: RewardConfig):
+def chunk_reward(snaps: list[Snapshot], routes: Routes, road: OffroadMap | None, config: RewardConfig) -> Reward:
     """R_ENV of the CAVs over consecutive snapshots (the first one is the state before the chunk)."""
     n = snaps[0].num_cavs
     b = max(len(s.ids) - n for s in snaps)
