@@ -209,8 +209,9 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lan
                       and indices[j] is not None), None)
     if at_depart is None:
         raise RouteError("map matching lost the vehicle at its departure")
-    edges = _connected_run(net, _dedupe(matched[indices[at_depart]:]), config.fill_gaps_m)
-    visited = len(_dedupe(matched[indices[at_depart]:]))
+    from_depart = _dedupe(matched[indices[at_depart]:])
+    edges = _connected_run(net, from_depart, config.fill_gaps_m)
+    visited = len(from_depart)
     logged = len(edges)
     edges = extend(edges, config.extend_m)
     s, start, lane, pos = _departure(t, i, steps[steps >= plan.depart_step], edges[:logged])

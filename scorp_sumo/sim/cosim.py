@@ -220,6 +220,11 @@ class CoSim:
         self._cav_ids, self._cav_set = tuple(ids), set(ids)
 
     @property
+    def lost_cavs(self) -> frozenset[str]:
+        """CAVs that have left the simulation (arrived, or dropped off the network)."""
+        return frozenset(self._cav_lost)
+
+    @property
     def running(self) -> bool:
         return self._running
 
@@ -381,9 +386,10 @@ class CoSim:
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
-        snap = self.snapshot()
-        a, n = snap.agents, len(self.cav_ids)
-        return np.stack([a.x[:n], a.y[:n], a.heading[:n], a.speed[:n]], axis=1), a.valid[:n].copy()
+        _, raw, valid = self._read()  # the CAV rows come first; the area filter is not needed here
+        n = len(self.cav_ids)
+        x, y, heading = from_sumo(raw[:n, 0], raw[:n, 1], raw[:n, 2], raw[:n, 4])
+        return np.stack([x, y, heading, raw[:n, 3]], axis=1), valid[:n]
 
     # --- stepping -------------------------------------------------------------------------------
 

@@ -267,7 +267,7 @@ def parallel_branch(pool: WorkerPool | RayWorkerPool, sim: CoSim, candidates: np
     state = sim.save_state()
     parts = [p for p in np.array_split(np.arange(len(candidates)), len(pool.pids)) if p.size]
     jobs = [Job(str(sim.source.path), i, (("state", state), ("candidates", candidates[p]), ("cav_ids", sim.cav_ids),
-                                          ("lost", frozenset(sim._saved_lost)))) for i, p in enumerate(parts)]
+                                          ("lost", sim.lost_cavs))) for i, p in enumerate(parts)]
     results = sorted(pool.run(_branch_job, jobs), key=lambda r: r.job.seed)
     failed = [r for r in results if not r.ok]
     if failed:
