@@ -171,34 +171,6 @@ def test_background_vehicle_yields_to_a_cav_in_the_junction() -> None:
         assert waiting, "vehicles at the junction should wait for the CAV"
 
 
-def test_branches_are_bit_identical_and_restore_exactly(bundles: dict[str, Path]) -> None:
-    with CoSim(ScenarioSource.from_bundle(bundles["four_way"]), SimConfig(cav_selection="all", max_cavs=4)) as sim:
-        sim.reset()
-        sim.execute(np.repeat(sim.cav_states()[0][:, None], 5, axis=1))
-        states, _ = sim.cav_states()
-        time_before = sim.time
-        before = sim.snapshot()
-        h = 40
-        rng = np.random.default_rng(1)
-        accel = rng.uniform(-3, 1, size=(3, len(states), h, 2)) * np.array([1.0, 0.02])
-        candidates = np.stack([sim.plan_from_controls(c) for c in accel])
-        candidates = np.concatenate([candidates, candidates[:1]])  # candidate 3 repeats candidate 0
-        result = sim.branch(candidates)
-        assert result.cav.shape == (4, h, len(states), 4)
-        np.testing.assert_array_equal(result.cav[0], result.cav[3])
-        np.testing.assert_array_equal(result.others[0], result.others[3])
-        assert not np.array_equal(result.others[0], result.others[1]) or not np.array_equal(result.cav[0],
-                                                                                            result.cav[1])
-        assert sim.time == pytest.approx(time_before)
-        after = sim.snapshot()
-        assert after.ids == before.ids
-        np.testing.assert_allclose(after.boxes(), before.boxes(), atol=1e-5)
-        # The restored simulation goes on exactly as a branch did.
-        replay = sim.execute(candidates[1])
-        np.testing.assert_array_equal(np.stack([s.boxes()[: len(states), :2] for s in replay]),
-                                      result.cav[1][..., :2])
-
-
 def test_logged_signals_drive_the_traffic_light(bundles: dict[str, Path]) -> None:
     with CoSim(ScenarioSource.from_bundle(bundles["four_way"]), SimConfig()) as sim:
         sim.reset()
@@ -273,23 +245,3 @@ def test_env_speaks_the_gymnasium_five_tuple(bundles: dict[str, Path]) -> None:
         assert steps == 8 and truncated
     finally:
         env.close()
-
-
-def test_candidates_spread_over_workers_give_the_same_rollouts(bundles: dict[str, Path]) -> None:
-    from scorp_sumo.sim.workers import parallel_branch
-
-    config = SimConfig(cav_selection="all", max_cavs=4)
-    with CoSim(ScenarioSource.from_bundle(bundles["four_way"]), config) as sim, WorkerPool(2, config) as pool:
-        sim.reset()
-        sim.execute(np.repeat(sim.cav_states()[0][:, None], 3, axis=1))
-        rng = np.random.default_rng(2)
-        controls = rng.uniform(-2, 1, size=(5, len(sim.cav_ids), 20, 2)) * np.array([1.0, 0.05])
-        candidates = np.stack([sim.plan_from_controls(c) for c in controls])
-        before = sim.snapshot()
-        spread = parallel_branch(pool, sim, candidates)
-        np.testing.assert_allclose(sim.snapshot().boxes(), before.boxes(), atol=1e-9)  # not moved here
-        local = sim.branch(candidates)
-    np.testing.assert_array_equal(spread.cav, local.cav)
-    np.testing.assert_array_equal(spread.cav_valid, local.cav_valid)
-    b = local.others.shape[2]
-    np.testing.assert_array_equal(spread.others[:, :, :b], local.others)

@@ -225,6 +225,24 @@ def test_kinematics_flags_hard_brake_and_sharp_turn_but_not_slow_turning():
     assert infeasible_steps(torch.as_tensor(fast_turn), torch.ones(11, dtype=torch.bool), kin).all()
 
 
+def test_kinematics_limit_itself_is_feasible():
+    kin = KinematicsConfig()
+    for v0 in (8.0, 13.3, 29.7):
+        steps = int(v0 / 0.6)
+        speed = v0 - 0.6 * np.arange(steps + 1)  # braking at exactly 6 m/s², as a plan rolls it out
+        states = np.stack([np.cumsum(speed) * 0.1, 0 * speed, 0 * speed, speed], axis=-1)
+        assert (np.abs(np.diff(speed) / 0.1) > 6.0).any(), "rounding puts some steps a hair above the limit"
+        assert not infeasible_steps(states, np.ones(steps + 1, bool), kin).any()
+        as_float32 = torch.as_tensor(states, dtype=torch.float32)
+        assert not infeasible_steps(as_float32, torch.ones(steps + 1, dtype=torch.bool), kin).any()
+        harder = states.copy()
+        harder[:, 3] = v0 - 0.601 * np.arange(steps + 1)  # 6.01 m/s²
+        assert infeasible_steps(harder, np.ones(steps + 1, bool), kin).all()
+    t = np.arange(11) * 0.1
+    at_limit_turn = np.stack([0 * t, 0 * t, t * 0.3 * 10.0, np.full(11, 10.0)], axis=-1)  # κ = 0.3 1/m at 10 m/s
+    assert not infeasible_steps(at_limit_turn, np.ones(11, bool), kin).any()
+
+
 def constant_tracks(x0, y0, heading, speed, steps, size=(4.0, 2.0)) -> tuple[np.ndarray, np.ndarray]:
     """(A, S, 5) boxes and (A, S) speeds moving straight at constant speed."""
     st = constant_velocity(np.column_stack([x0, y0, heading, speed]).astype(float), steps - 1, 0.1)  # (A, S, 4)

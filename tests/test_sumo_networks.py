@@ -19,8 +19,8 @@ NAMES = ("intersection", "merge", "arterial")
 STEP = 0.1  # s, the step length of every bundled .sumocfg
 
 
-def load_generator():
-    spec = importlib.util.spec_from_file_location("make_sumo_networks", ROOT / "scripts" / "make_sumo_networks.py")
+def load_generator(name: str = "make_sumo_networks"):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module  # dataclasses look their module up there
     spec.loader.exec_module(module)
@@ -118,7 +118,7 @@ def net_body(path: Path) -> tuple[str, str]:
 def test_committed_files_match_the_generator(tmp_path):
     written = load_generator().main(tmp_path)
     assert {p.relative_to(tmp_path) for p in written} == {
-        p.relative_to(BUNDLED) for p in BUNDLED.rglob("*") if p.is_file()}
+        p.relative_to(BUNDLED) for name in NAMES for p in (BUNDLED / name).rglob("*") if p.is_file()}
     for path in written:
         committed = BUNDLED / path.relative_to(tmp_path)
         if path.suffixes[-2:] != [".net", ".xml"]:
@@ -128,3 +128,22 @@ def test_committed_files_match_the_generator(tmp_path):
         if new != old and new_version != old_version:
             pytest.skip(f"{committed.name} was built by netconvert {old_version}, this is {new_version}")
         assert new == old, f"{committed} drifted from its sources: rerun scripts/make_sumo_networks.py"
+
+
+def test_random_scenarios_match_their_generator_and_carry_their_randomness(tmp_path):
+    generator = load_generator("make_random_scenarios")
+    written = generator.main(tmp_path)
+    assert {p.relative_to(tmp_path) for p in written} == {
+        p.relative_to(BUNDLED) for name in generator.NAMES for p in (BUNDLED / name).rglob("*") if p.is_file()}
+    committed_version = re.search(r"with SUMO (\S+)\. -->", (BUNDLED / "grid_actuated" / "grid_actuated.sumocfg")
+                                  .read_text()).group(1)
+    if committed_version != generator.sumo_version():
+        pytest.skip(f"the scenarios were made with SUMO {committed_version}, this is {generator.sumo_version()}")
+    for path in written:
+        assert path.read_text() == (BUNDLED / path.relative_to(tmp_path)).read_text(), f"{path.name} drifted"
+    text = {name: "".join(p.read_text() for p in (BUNDLED / name).glob("*.xml")) for name in generator.NAMES}
+    assert all(re.search(r'sigma="0\.[1-9]', t) for t in text.values())
+    assert 'type="actuated"' in text["grid_actuated"] and "<person" in text["grid_actuated"]
+    assert "exp(" in text["grid_actuated"]  # Poisson flows
+    assert "<routeDistribution" in text["spider_routes"] and 'probability="0.25"' in text["spider_routes"]
+    assert 'departLane="random"' in text["random_mixed"] and "<person" in text["random_mixed"]

@@ -26,11 +26,16 @@ class KinematicsConfig:
     max_curvature: float = field(default=0.3, metadata={"help": "largest feasible |curvature| (1/m)"})
     min_speed_curvature: float = field(
         default=1.0, metadata={"help": "below this mean speed (m/s) curvature is not checked: heading is ill-posed"})
+    limit_rtol: float = field(default=1e-4, metadata={
+        "help": "a limit itself is feasible: values up to limit x (1 + limit_rtol) pass (float32 plans and float "
+                "rounding put braking at exactly the limit a hair above it)"})
 
     def __post_init__(self) -> None:
         for name in ("dt", "max_accel", "max_curvature"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"KinematicsConfig.{name} must be > 0, got {getattr(self, name)}")
+        if not 0 <= self.limit_rtol < 0.01:
+            raise ValueError(f"KinematicsConfig.limit_rtol must be in [0, 0.01), got {self.limit_rtol}")
         if not self.min_speed_curvature >= 0:
             raise ValueError(f"KinematicsConfig.min_speed_curvature must be >= 0, got {self.min_speed_curvature}")
 
@@ -59,12 +64,14 @@ def kinematics(states: Array, dt: float) -> tuple[Array, Array, Array]:
 def infeasible_steps(states: Array, valid: Array, config: KinematicsConfig) -> Array:
     """(..., T, 4) states, (..., T) validity → (..., T-1) bool: step t → t+1 (both valid) breaks a limit.
 
-    Curvature counts only where the mean speed is at least ``config.min_speed_curvature``.
+    A limit itself is feasible (within ``config.limit_rtol``). Curvature counts only where the mean speed is
+    at least ``config.min_speed_curvature``.
     """
     xp = namespace(states)
     accel, curvature, mean_speed = kinematics(states, config.dt)
-    bad = (xp.abs(accel) > config.max_accel) | (
-        (xp.abs(curvature) > config.max_curvature) & (mean_speed >= config.min_speed_curvature))
+    slack = 1.0 + config.limit_rtol
+    bad = (xp.abs(accel) > config.max_accel * slack) | (
+        (xp.abs(curvature) > config.max_curvature * slack) & (mean_speed >= config.min_speed_curvature))
     return bad & valid[..., 1:] & valid[..., :-1]
 
 

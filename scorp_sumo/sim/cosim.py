@@ -1,18 +1,22 @@
 """One libsumo co-simulation: SUMO drives the background, the planner's CAVs follow planned states.
 
 libsumo runs ONE simulation per process (a second `start` silently discards the first), so a
-`CoSim` owns the process's simulation; parallel work goes through `scorp_sumo.sim.workers`.
+`CoSim` owns the process's simulation; parallel episodes go through `scorp_sumo.sim.workers`.
 
 Time: SUMO time t holds log step round(t / dt). Every step, in order: CAVs are placed at their
-planned pose for the end of the step (moveToXY, exact position kept on route lanes, SUMO's own speed
-and lane-change logic off), logged signal states are applied while the log lasts, SUMO steps, and
-the new state is read back with plain getters.
+planned pose for the end of the step (moveToXY: the exact position, on or off the road, SUMO's own
+speed and lane-change logic off), the log's replayed agents at their logged pose, SUMO steps, logged
+signal states are applied while the log lasts, and the new state is read back with plain getters.
+
+Branching (`branch`) runs each candidate in a child forked from this process (`scorp_sumo.sim.fork`),
+the one way to continue a SUMO simulation exactly, whatever its randomness; this process's
+simulation is never touched by it.
 """
 
 from __future__ import annotations
 
 import itertools
-import os
+import math
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,24 +26,28 @@ import numpy as np
 import sumolib
 import torch
 
-from scorp_sumo.bundle import Bundle, load_bundle
 from scorp_sumo.dynamics import rollout
 from scorp_sumo.roadmap import RoadMap
-from scorp_sumo.scene import AGENT_TYPES, AgentArrays
+from scorp_sumo.scene import AgentArrays
+from scorp_sumo.sim.fork import ForkError, available_cpus, fork_map
 from scorp_sumo.sim.poses import from_sumo, to_sumo
+from scorp_sumo.sim.replay import LogReplay
+from scorp_sumo.sim.selection import CAV_SELECTIONS, choose_cavs
+from scorp_sumo.sim.source import ScenarioSource
+from scorp_sumo.sim.sumo_log import SimulationError, SumoLog
 
 # moveToXY keepRoute bits: 1 keep the route, 2 exact position (may leave the lane), 4 map onto route
 # lanes only. With 2 alone, a CAV inside a junction can be mapped onto another approach's internal
-# lane and get its route rewritten (edge/lane hints did not prevent it there); 7 places CAVs exactly
-# while the lane they count on stays one of their route, so followers and foes keep seeing them.
+# lane and get its route rewritten; 7 places CAVs exactly (a CAV far from its lanes is placed off the
+# network there) while the lane they count on stays one of their route, so followers and foes see them.
 _KEEP_ROUTE = 7
 _VCLASS_KIND = {"pedestrian": 1, "bicycle": 2}
-_WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")
-CAV_SELECTIONS = ("roles", "sdc", "radius", "all")
+_PEDESTRIAN = 1
+SOURCES = ("cav", "sumo", "replay")  # Snapshot.source: 0 CAV, 1 driven by SUMO (vehicle or person), 2 log replay
+PERSON_PREFIX = "person:"  # SUMO's persons and vehicles have separate id spaces
+_SUMO_ERRORS = (libsumo.TraCIException, libsumo.FatalTraCIError)
 
-
-class SimulationError(RuntimeError):
-    """SUMO failed mid-episode; the message is one line naming the scenario and the SUMO error."""
+__all__ = ["SOURCES", "BranchResult", "CoSim", "ScenarioSource", "SimConfig", "SimulationError", "Snapshot"]
 
 
 @dataclass(frozen=True)
@@ -49,8 +57,11 @@ class SimConfig:
     step_length: float = field(default=0.1, metadata={"help": "simulation step (s); the planner's dt"})
     seed: int = field(default=42, metadata={"help": "SUMO random seed (reset(seed=...) overrides it)"})
     cav_selection: str = field(default="roles", metadata={
-        "help": "which vehicles the planner controls: roles (SDC, tracks_to_predict, objects_of_interest), "
-                "sdc, radius (all within --cav-radius-m of the SDC or scene centre), all"})
+        "help": "which vehicles the planner controls: roles (SDC, tracks_to_predict, objects_of_interest), sdc, "
+                "nearest (--num-cavs nearest the SDC, or the network centre), radius (within --cav-radius-m of the "
+                "same), all; on a plain .sumocfg (no roles) roles and sdc mean nearest. Except for --cavs, at "
+                "least one vehicle is left to SUMO"})
+    num_cavs: int = field(default=4, metadata={"help": "how many CAVs --cav-selection nearest picks"})
     cav_radius_m: float = field(default=40.0, metadata={"help": "radius for --cav-selection radius"})
     cavs: str = field(default="", metadata={
         "help": "comma-separated SUMO vehicle ids to control instead of --cav-selection (those present at the start)"})
@@ -61,8 +72,11 @@ class SimConfig:
         "help": "plain SUMO scenarios: simulation time (s) at which CAVs are chosen and the episode starts"})
     episode_seconds: float = field(default=8.0, metadata={"help": "closed-loop episode length (s)"})
     match_threshold_m: float = field(default=100.0, metadata={
-        "help": "moveToXY: a CAV farther than this from every lane leaves the network (and is lost)"})
-    log_dir: str = field(default="", metadata={"help": "folder for SUMO's message logs (default: a temp folder)"})
+        "help": "a CAV planned farther than this from every lane has left the network: it is removed from SUMO "
+                "and reported lost (closer, it is placed exactly where planned, on or off the road)"})
+    branch_workers: int = field(default=0, metadata={
+        "help": "branch candidates simulated at once, each in a forked copy of the simulation (0: one per CPU)"})
+    log_dir: str = field(default="", metadata={"help": "folder for SUMO's episode log (default: a temp folder)"})
     polyline_points: int = field(default=30, metadata={
         "help": "points per map polyline of the road map (the planner preset's M_w)"})
 
@@ -73,8 +87,10 @@ class SimConfig:
             raise ValueError(f"SimConfig.cav_selection must be one of {CAV_SELECTIONS}, got {self.cav_selection!r}")
         if self.polyline_points < 2:
             raise ValueError(f"SimConfig.polyline_points must be >= 2, got {self.polyline_points}")
-        if self.max_cavs < 1 or self.cav_radius_m <= 0 or self.area_radius_m <= 0 or self.start_time < 0:
-            raise ValueError("SimConfig: max_cavs >= 1, cav_radius_m and area_radius_m > 0, start_time >= 0")
+        if self.max_cavs < 1 or self.num_cavs < 1 or self.cav_radius_m <= 0 or self.area_radius_m <= 0:
+            raise ValueError("SimConfig: max_cavs and num_cavs >= 1, cav_radius_m and area_radius_m > 0")
+        if self.start_time < 0 or self.match_threshold_m <= 0 or self.branch_workers < 0:
+            raise ValueError("SimConfig: start_time >= 0, match_threshold_m > 0, branch_workers >= 0")
 
     @property
     def episode_steps(self) -> int:
@@ -83,17 +99,21 @@ class SimConfig:
 
 @dataclass(frozen=True)
 class Snapshot:
-    """All agents in the area at one step. Rows: CAVs first (fixed order, `cav_ids`), then the others.
+    """All agents in the area at one step. Rows: CAVs first (fixed order, `CoSim.cav_ids`), then the others:
+    SUMO's vehicles, SUMO's persons (ids prefixed ``person:``), the log's replayed agents.
 
     Positions are box centres in SUMO coordinates, heading in radians CCW from +x. A CAV that has
-    left the simulation keeps its row with valid False.
+    left the simulation keeps its row with valid False (`CoSim.lost_cavs` says why).
     """
 
     time: float
     ids: tuple[str, ...]
     agents: AgentArrays  # (N,) arrays; agents.controlled marks the CAV rows
-    source: np.ndarray  # (N,) int8: 0 CAV, 1 SUMO background vehicle, 2 replayed from the log
+    source: np.ndarray  # (N,) int8 index into SOURCES
     tls_states: dict[str, str]  # traffic light id → SUMO state string
+    # SUMO's own collision list for the step that led here (a second opinion beside scorp_sumo.metrics):
+    # (collider, victim, type) with SUMO's ids.
+    sumo_collisions: tuple[tuple[str, str, str], ...] = ()
 
     @property
     def num_cavs(self) -> int:
@@ -107,106 +127,108 @@ class Snapshot:
 
 @dataclass(frozen=True)
 class BranchResult:
-    """What G candidate chunks did over the horizon H, the background reacting to each.
+    """What G candidate plans did over T = H + 1 states (index 0: the state branched from), the background
+    reacting to each. Agent-major, as `scorp_sumo.metrics.planning_reward` takes them.
 
-    cav: (G, H, A, 4) x, y, heading, speed of the CAVs; cav_valid (G, H, A). Everyone else in the
-    simulation (every SUMO vehicle and replayed agent, not only those in the area), padded to the largest
-    count: others (G, H, B, 5) boxes x, y, heading, length, width; others_kind (G, H, B); others_valid
-    (G, H, B). cav_size (A, 2): length, width.
+    cav (G, A, T, 4) x, y, heading, speed of the CAVs; cav_valid (G, A, T); cav_size (A, 2) length, width.
+    Everyone else in the simulation (SUMO's vehicles and persons, replayed agents; not only those in the
+    area), one row per agent over the whole horizon: others_ids (B,), others_kind (B,) index into
+    scene.AGENT_TYPES, others_source (B,) index into SOURCES, others (G, B, T, 5) boxes x, y, heading,
+    length, width, others_valid (G, B, T) (False while an agent is not in that candidate's simulation).
+    lost: per candidate, the CAVs that left during it and why. sumo_collisions: per candidate and step
+    1..H, SUMO's own collision list.
     """
 
     cav: np.ndarray
     cav_valid: np.ndarray
     cav_size: np.ndarray
-    others: np.ndarray
+    others_ids: tuple[str, ...]
     others_kind: np.ndarray
+    others_source: np.ndarray
+    others: np.ndarray
     others_valid: np.ndarray
+    lost: tuple[dict[str, str], ...]
+    sumo_collisions: tuple[tuple[tuple[tuple[str, str, str], ...], ...], ...]
 
 
-class ScenarioSource:
-    """Where an episode comes from: a converted bundle (logs, roles, signals) or a plain .sumocfg."""
+@dataclass(frozen=True)
+class _State:
+    """Everyone in the simulation at one step, box centres: ids (N,), rows (N, 7) x, y, heading, speed, length,
+    width, kind; valid (N,); source (N,) int8. The CAV rows come first."""
 
-    def __init__(self, sumocfg: Path, net: Path, bundle: Bundle | None = None) -> None:
-        self.sumocfg, self.net, self.bundle = Path(sumocfg), Path(net), bundle
-        self.name = bundle.scenario_id if bundle else self.sumocfg.stem
-        # What `open` takes to make the same source again (in a worker process, say).
-        self.path = bundle.path if bundle else self.sumocfg
-
-    @classmethod
-    def from_bundle(cls, path: str | Path | Bundle) -> ScenarioSource:
-        bundle = path if isinstance(path, Bundle) else load_bundle(path)
-        return cls(bundle.sumocfg, bundle.net, bundle)
-
-    @classmethod
-    def from_sumocfg(cls, path: str | Path) -> ScenarioSource:
-        """A user's own SUMO scenario; the net is read from the .sumocfg."""
-        path = Path(path)
-        if not path.is_file():
-            raise FileNotFoundError(f"{path}: no such .sumocfg")
-        nets = list(sumolib.xml.parse(str(path), "net-file"))
-        if not nets:
-            raise ValueError(f"{path}: the .sumocfg names no net-file")
-        return cls(path, path.parent / nets[0].value)
-
-    @classmethod
-    def open(cls, path: str | Path) -> ScenarioSource:
-        """A bundle folder or a .sumocfg file."""
-        path = Path(path)
-        return cls.from_sumocfg(path) if path.suffix == ".sumocfg" else cls.from_bundle(path)
+    ids: list[str]
+    rows: np.ndarray
+    valid: np.ndarray
+    source: np.ndarray
 
 
 class CoSim:
-    """The closed loop over one scenario. Call `reset` before anything else; `close` when done."""
+    """The closed loop over one scenario. Call `reset` before anything else; `close` when done.
+
+    Every failure inside SUMO reaches the caller as `SimulationError` (one line: scenario, step, SUMO's
+    message); SUMO's warnings go to `log_file`, the episode log.
+    """
 
     def __init__(self, source: ScenarioSource, config: SimConfig = SimConfig()) -> None:
         self.source, self.config = source, config
         self.net = sumolib.net.readNet(str(source.net), withInternal=True)
         self.roadmap = RoadMap.from_net(self.net, width=config.polyline_points)
+        (x0, y0), (x1, y1) = self.net.getBBoxXY()
+        self._centre = np.array([(x0 + x1) / 2, (y0 + y1) / 2])
+        self._first_edge = next(e.getID() for e in self.net.getEdges(withInternal=False))
+        self.net.getNeighboringLanes(*self._centre)  # builds the lane index here, not in every forked branch
         self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
         self._log_dir.mkdir(parents=True, exist_ok=True)
-        self._state_file = str(self._log_dir / f"branch-{os.getpid()}.xml")
+        self._log = SumoLog(self._log_dir / "sumo.log")
         self._sizes: dict[str, tuple[float, float, int]] = {}
         self._running = False
         self._cav_ids: tuple[str, ...] = ()
         self._cav_set: set[str] = set()
         self._cav_length = np.zeros(0)
-        self._saved_lost: set[str] = set()
-        self._cav_lost: set[str] = set()
+        self._cav_speed = np.zeros(0)  # commanded speed of the last step, NaN where SUMO moved the CAV
+        self._lost: dict[str, str] = {}
+        self._collisions: tuple[tuple[str, str, str], ...] = ()
+        self.selection_note = ""
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
-        self._replay_steps = _replay_table(source.bundle)
+        self._replay = LogReplay(source.bundle)
 
     # --- lifecycle ------------------------------------------------------------------------------
 
     @property
     def log_file(self) -> Path:
-        return self._log_dir / "sumo-messages.log"
+        """The episode log: everything SUMO wrote since the last `reset` (warnings, errors)."""
+        return self._log.path
 
     def reset(self, seed: int | None = None) -> Snapshot:
         """(Re)start SUMO at the episode start, choose the CAVs, hand them to the planner."""
         self.close()
         seed = self.config.seed if seed is None else seed
-        cmd = ["sumo", "-c", str(self.source.sumocfg), "--seed", str(seed),
-               "--step-length", f"{self.config.step_length}", "--time-to-teleport", "-1",
-               "--collision.action", "warn", "--collision.check-junctions", "true",
-               "--collision.mingap-factor", "0", "--save-state.precision", "6",
-               "--message-log", str(self.log_file), "--error-log", str(self._log_dir / "sumo-errors.log"),
-               "--no-step-log", "true", "--duration-log.disable", "true", "--no-warnings", "true"]
-        try:
+        self._log.restart()
+        for note in self.source.notes:
+            self._log_line(note)
+        cmd = self.source.sumo_command({
+            "seed": str(seed), "step-length": f"{self.config.step_length}", "time-to-teleport": "-1",
+            "collision.action": "warn", "collision.check-junctions": "true", "collision.mingap-factor": "0",
+            "no-step-log": "true", "duration-log.disable": "true"})
+        with self._sumo("SUMO could not start"):
             libsumo.start(cmd)
-        except libsumo.TraCIException as err:
-            raise SimulationError(f"{self.source.name}: SUMO could not start ({err}); see {self.log_file}") from None
         self._running = True
         self._sizes.clear()
-        self._cav_lost = set()
+        self._lost, self._collisions, self.cav_ids = {}, (), ()
         bundle = self.source.bundle
         start = bundle.begin_time if bundle else self.config.start_time
-        while libsumo.simulation.getTime() < start - 1e-6:
-            self._guard(libsumo.simulationStep)
-        self._apply_log()
-        self.cav_ids = self._choose_cavs()
-        if not self.cav_ids:
-            raise SimulationError(f"{self.source.name}: no vehicle to control at t={libsumo.simulation.getTime():.1f}")
-        self._own_cavs()
+        with self._sumo("SUMO error"):
+            self._replay.start(self._first_edge)
+            while libsumo.simulation.getTime() < start - 1e-6:
+                self._advance()
+            self.cav_ids, how = self._choose_cavs()
+            if not self.cav_ids:
+                raise SimulationError(f"{self.source.name}: no vehicle to control at t={self.time:.1f} s")
+            self._own_cavs()
+            left = sum(v not in self._cav_set and v not in self._replay.in_sumo for v in libsumo.vehicle.getIDList())
+        self.selection_note = (f"{len(self.cav_ids)} CAVs at t={self.time:.1f} s, {how}: {', '.join(self.cav_ids)}; "
+                               f"{left} vehicles left to SUMO")
+        self._log_line(self.selection_note)
         self.reference = self._log_reference() if bundle else self._sumo_reference()
         return self.snapshot()
 
@@ -218,11 +240,12 @@ class CoSim:
     @cav_ids.setter
     def cav_ids(self, ids: tuple[str, ...]) -> None:
         self._cav_ids, self._cav_set = tuple(ids), set(ids)
+        self._cav_speed = np.full(len(ids), np.nan)
 
     @property
-    def lost_cavs(self) -> frozenset[str]:
-        """CAVs that have left the simulation (arrived, or dropped off the network)."""
-        return frozenset(self._cav_lost)
+    def lost_cavs(self) -> dict[str, str]:
+        """CAVs that have left the simulation → why (arrived at their route's end, or driven off the network)."""
+        return dict(self._lost)
 
     @property
     def running(self) -> bool:
@@ -230,8 +253,10 @@ class CoSim:
 
     def close(self) -> None:
         if self._running:
-            libsumo.close()
             self._running = False
+            with self._log.capture():
+                libsumo.close()
+        self._log.close()
 
     def __enter__(self) -> CoSim:
         return self
@@ -239,10 +264,23 @@ class CoSim:
     def __exit__(self, *_exc) -> None:
         self.close()
 
+    def _require_running(self) -> None:
+        if not self._running:
+            raise SimulationError(f"{self.source.name}: the simulation is not running (call reset first)")
+
+    def _log_line(self, text: str) -> None:
+        with open(self.log_file, "a", encoding="utf-8") as f:
+            f.write(f"scorp_sumo: {text}\n")
+
+    def _sumo(self, what: str):
+        """Context: SUMO's output into the episode log; a libsumo error out as a one-line SimulationError."""
+        return _SumoCall(self, what)
+
     # --- reading the state ----------------------------------------------------------------------
 
     @property
     def time(self) -> float:
+        self._require_running()
         return libsumo.simulation.getTime()
 
     @property
@@ -257,116 +295,92 @@ class CoSim:
                                 _VCLASS_KIND.get(vclass, 0))
         return self._sizes[vid]
 
-    def _read(self) -> tuple[list[str], np.ndarray, np.ndarray]:
-        """One getter pass: ids (CAVs first, kept when lost), (N, 7) raw rows front x, front y, SUMO angle,
-        speed, length, width, kind, and validity (N,)."""
-        present = libsumo.vehicle.getIDList()
-        cavs = self._cav_set
-        ids = [*self.cav_ids, *(v for v in present if v not in cavs)]
-        position, angle, speed = libsumo.vehicle.getPosition, libsumo.vehicle.getAngle, libsumo.vehicle.getSpeed
-        if not self._cav_lost and len(ids) == len(present):  # every CAV is there: no masking needed
-            sizes = self._sizes
-            for v in ids:
-                if v not in sizes:
-                    self._size(v)
-            raw = np.array([(*position(v), angle(v), speed(v), *sizes[v]) for v in ids], np.float64).reshape(-1, 7)
-            return ids, raw, np.ones(len(ids), bool)
-        gone = self._cav_lost | (cavs - set(present))
-        live = [v not in gone for v in ids]
-        raw = np.array([(*position(v), angle(v), speed(v), *self._size(v)) if ok
-                        else (0.0, 0.0, 0.0, 0.0, *self._sizes.get(v, (4.5, 1.9, 0)))
-                        for v, ok in zip(ids, live, strict=True)], np.float64).reshape(-1, 7)
-        return ids, raw, np.array(live, bool)
+    def _person_size(self, pid: str) -> tuple[float, float, int]:
+        key = PERSON_PREFIX + pid
+        if key not in self._sizes:
+            self._sizes[key] = (libsumo.person.getLength(pid), libsumo.person.getWidth(pid), _PEDESTRIAN)
+        return self._sizes[key]
+
+    def _state(self) -> _State:
+        """One getter pass over the whole simulation (see `_State`)."""
+        veh, per = libsumo.vehicle, libsumo.person
+        present = veh.getIDList()
+        here = set(present)
+        skip = self._cav_set | self._replay.in_sumo
+        others = [v for v in present if v not in skip]
+        persons = [p for p in per.getIDList() if not per.getVehicle(p)]  # riders are inside their vehicle
+        live = [v in here and v not in self._lost for v in self.cav_ids]
+        pos, ang, spd, size = veh.getPosition, veh.getAngle, veh.getSpeed, self._size
+        rows = [(*pos(v), ang(v), spd(v), *size(v)) if ok else (0.0, 0.0, 0.0, 0.0, *self._sizes[v])
+                for v, ok in zip(self.cav_ids, live, strict=True)]
+        rows += [(*pos(v), ang(v), spd(v), *size(v)) for v in others]
+        rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p), *self._person_size(p)) for p in persons]
+        raw = np.array(rows, np.float64).reshape(-1, 7)
+        raw[:, 0], raw[:, 1], raw[:, 2] = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
+        n_cav = len(self.cav_ids)
+        commanded = ~np.isnan(self._cav_speed)
+        raw[:n_cav, 3] = np.where(commanded, self._cav_speed, raw[:n_cav, 3])  # SUMO's is stale off the network
+        raw[:n_cav][~np.array(live, bool), :4] = 0.0
+        replay_ids, replay = self._replay.rows(self.step_index)
+        ids = [*self.cav_ids, *others, *(PERSON_PREFIX + p for p in persons), *replay_ids]
+        valid = np.concatenate([live, np.ones(len(ids) - n_cav, bool)]).astype(bool)
+        source = np.repeat(np.array([0, 1, 2], np.int8), [n_cav, len(others) + len(persons), len(replay_ids)])
+        return _State(ids, np.concatenate([raw, replay]), valid, source)
 
     def snapshot(self) -> Snapshot:
-        """Every agent in the area: CAVs, SUMO vehicles near them, and the log's replayed agents."""
-        ids, raw, valid = self._read()
-        x, y, heading = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
-        n_cav, n_sumo = len(self.cav_ids), len(ids) - len(self.cav_ids)
-        replay_ids, replay = self._replay()
-        if replay_ids:
-            ids += replay_ids
-            x, y = np.concatenate([x, replay[:, 0]]), np.concatenate([y, replay[:, 1]])
-            heading, raw = np.concatenate([heading, replay[:, 2]]), np.concatenate([raw, replay])
-            valid = np.concatenate([valid, np.ones(len(replay_ids), bool)])
-        source = np.repeat(np.array([0, 1, 2], np.int8), [n_cav, n_sumo, len(replay_ids)])
+        """Every agent in the area: CAVs, SUMO's vehicles and persons near them, and the log's replayed agents."""
+        with self._sumo("SUMO error while reading the state"):
+            state = self._state()
+            tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
+        rows, valid, source, ids = state.rows, state.valid, state.source, state.ids
+        n_cav = len(self.cav_ids)
         # Keep the CAVs and whoever is within the area radius of a valid CAV.
-        cav_ok = valid[:n_cav]
-        cx, cy = (x[:n_cav], y[:n_cav]) if cav_ok.all() else (x[:n_cav][cav_ok], y[:n_cav][cav_ok])
-        dx, dy = x[n_cav:, None] - cx, y[n_cav:, None] - cy  # (N - A, A_valid)
-        near = (dx * dx + dy * dy <= self.config.area_radius_m ** 2).any(axis=1)
+        cav_xy = rows[:n_cav, :2][valid[:n_cav]]
+        d = rows[n_cav:, None, :2] - cav_xy[None]  # (N - A, A_valid, 2)
+        near = ((d ** 2).sum(axis=-1) <= self.config.area_radius_m ** 2).any(axis=1)
         if not near.all():
-            rows = np.concatenate([np.arange(n_cav), n_cav + np.flatnonzero(near)])
-            ids = [ids[i] for i in rows.tolist()]
-            x, y, heading, raw, valid, source = x[rows], y[rows], heading[rows], raw[rows], valid[rows], source[rows]
+            keep = np.concatenate([np.arange(n_cav), n_cav + np.flatnonzero(near)])
+            ids = [ids[i] for i in keep.tolist()]
+            rows, valid, source = rows[keep], valid[keep], source[keep]
         agents = AgentArrays(
-            x=x, y=y, heading=heading, speed=raw[:, 3], length=raw[:, 4], width=raw[:, 5],
-            kind=raw[:, 6].astype(np.int64), controlled=np.arange(len(ids)) < n_cav, valid=valid)
-        tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
-        return Snapshot(self.time, tuple(ids), agents, source, tls)
-
-    def _vehicle_pose(self, vid: str) -> tuple[float, float, float]:
-        """Box centre and heading of one SUMO vehicle."""
-        fx, fy = libsumo.vehicle.getPosition(vid)
-        x, y, h = from_sumo(fx, fy, libsumo.vehicle.getAngle(vid), self._size(vid)[0])
-        return float(x), float(y), float(h)
-
-    def _replay(self) -> tuple[list[str], np.ndarray]:
-        """Agents the log replays at this step (pedestrians, cyclists, parked and unroutable vehicles):
-        their ids and (R, 7) rows x, y, heading, speed, length, width, kind."""
-        return self._replay_steps.get(self.step_index, ([], np.zeros((0, 7))))
+            x=rows[:, 0], y=rows[:, 1], heading=rows[:, 2], speed=rows[:, 3], length=rows[:, 4], width=rows[:, 5],
+            kind=rows[:, 6].astype(np.int64), controlled=np.arange(len(ids)) < n_cav, valid=valid)
+        return Snapshot(self.time, tuple(ids), agents, source, tls, self._collisions)
 
     # --- CAVs -----------------------------------------------------------------------------------
 
-    def _choose_cavs(self) -> tuple[str, ...]:
-        present = libsumo.vehicle.getIDList()
-        cfg, bundle = self.config, self.source.bundle
-        if cfg.cavs:
-            chosen = [v for v in cfg.cavs.split(",") if v in present]
-        elif bundle is not None:
-            ids = bundle.tracks.sumo_id
-            role_rank = {}
-            for i in np.flatnonzero(ids != ""):
-                t = bundle.tracks
-                rank = 0 if t.is_sdc[i] else 1 if t.to_predict[i] else 2 if t.of_interest[i] else 3
-                role_rank[str(ids[i])] = rank
-            sdc = [v for v, r in role_rank.items() if r == 0 and v in present]
-            if cfg.cav_selection == "sdc":
-                chosen = sdc
-            elif cfg.cav_selection == "roles":
-                chosen = sorted((v for v in present if role_rank.get(v, 3) < 3), key=lambda v: (role_rank[v], v))
-            else:
-                chosen = self._by_distance(present, sdc[0] if sdc else None)
-        else:
-            chosen = self._by_distance(present, None)
-        return tuple(chosen[: cfg.max_cavs])
-
-    def _by_distance(self, present: tuple[str, ...], centre_vid: str | None) -> list[str]:
-        """'all' or 'radius' selection: vehicles ordered by distance to the SDC (or the scene centre)."""
-        if not present:
-            return []
-        xy = np.array([libsumo.vehicle.getPosition(v) for v in present])
-        centre = np.array(libsumo.vehicle.getPosition(centre_vid)) if centre_vid else xy.mean(axis=0)
-        d = np.linalg.norm(xy - centre, axis=1)
-        order = [present[i] for i in np.argsort(d, kind="stable")]
-        if self.config.cav_selection == "radius":
-            order = [v for v, dist in zip(order, np.sort(d), strict=True) if dist <= self.config.cav_radius_m]
-        return order
+    def _choose_cavs(self) -> tuple[tuple[str, ...], str]:
+        present = [v for v in libsumo.vehicle.getIDList() if v not in self._replay.in_sumo]
+        xy = np.array([libsumo.vehicle.getPosition(v) for v in present]).reshape(-1, 2)
+        bundle, cfg = self.source.bundle, self.config
+        role_rank = None
+        if bundle is not None:
+            t = bundle.tracks
+            role_rank = {str(t.sumo_id[i]): 0 if t.is_sdc[i] else 1 if t.to_predict[i] else 2 if t.of_interest[i]
+                         else 3 for i in np.flatnonzero(t.sumo_id != "")}
+        explicit = tuple(v for v in cfg.cavs.split(",") if v)
+        return choose_cavs(cfg.cav_selection, present, xy, role_rank=role_rank, centre=self._centre,
+                           num_cavs=cfg.num_cavs, radius_m=cfg.cav_radius_m, max_cavs=cfg.max_cavs, explicit=explicit)
 
     def _own_cavs(self) -> None:
-        """SUMO's own speed and lane-change logic off for the CAVs (also after every loadState)."""
+        """SUMO's own speed and lane-change logic off for the CAVs."""
         for vid in self.cav_ids:
-            if vid not in self._cav_lost:
-                libsumo.vehicle.setSpeedMode(vid, 0)
-                libsumo.vehicle.setLaneChangeMode(vid, 0)
-                self._size(vid)
-        self._cav_length = np.array([self._sizes.get(v, (4.5,))[0] for v in self.cav_ids])
+            libsumo.vehicle.setSpeedMode(vid, 0)
+            libsumo.vehicle.setLaneChangeMode(vid, 0)
+            self._size(vid)
+        self._cav_length = np.array([self._sizes[v][0] for v in self.cav_ids])
+
+    def cav_vehicle_classes(self) -> tuple[str, ...]:
+        """The SUMO vehicle classes among the CAVs (what their drivable area is made of), sorted."""
+        with self._sumo("SUMO error while reading the CAVs"):
+            return tuple(sorted({libsumo.vehicle.getVehicleClass(v) for v in self.cav_ids if v not in self._lost}))
 
     def route_polyline(self, vid: str) -> np.ndarray:
         """(P, 2) centre line of a vehicle's SUMO route from its current lane on, junction lanes included."""
-        route = libsumo.vehicle.getRoute(vid)
-        lane = max(libsumo.vehicle.getLaneIndex(vid), 0)
-        start = max(libsumo.vehicle.getRouteIndex(vid), 0)
+        with self._sumo("SUMO error while reading a route"):
+            route = libsumo.vehicle.getRoute(vid)
+            lane = max(libsumo.vehicle.getLaneIndex(vid), 0)
+            start = max(libsumo.vehicle.getRouteIndex(vid), 0)
         points: list[tuple[float, float]] = []
         current = route[start]
         for a, b in itertools.pairwise(route[start:]):
@@ -386,31 +400,69 @@ class CoSim:
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
-        _, raw, valid = self._read()  # the CAV rows come first; the area filter is not needed here
+        with self._sumo("SUMO error while reading the state"):
+            state = self._state()
         n = len(self.cav_ids)
-        x, y, heading = from_sumo(raw[:n, 0], raw[:n, 1], raw[:n, 2], raw[:n, 4])
-        return np.stack([x, y, heading, raw[:n, 3]], axis=1), valid[:n]
+        return state.rows[:n, :4].copy(), state.valid[:n].copy()
 
     # --- stepping -------------------------------------------------------------------------------
 
     def step(self, cav_states: np.ndarray | None = None) -> None:
-        """One step: place each valid CAV at its pose for the end of the step, (A, 4), then step SUMO.
+        """One step: place each CAV at its pose for the end of the step, (A, 4) x, y, heading, speed (None: SUMO
+        moves them), then step SUMO.
 
-        The speed column is not sent: after moveToXY SUMO reports the implied speed (distance / dt),
-        which is what followers react to.
+        The position is followed exactly, on the road or off it; a pose farther than ``match_threshold_m``
+        from every lane removes that CAV (lost, with the reason). The speed column is what the CAV's state
+        reports; followers react to the speed SUMO implies from the move.
         """
+        self._require_running()
+        with self._sumo("SUMO error"):
+            self._advance(None if cav_states is None else np.asarray(cav_states, np.float64))
+
+    def _advance(self, cav_states: np.ndarray | None = None) -> None:
+        fronts = None
         if cav_states is not None:
-            states = np.asarray(cav_states, np.float64)
-            fx, fy, angle = to_sumo(states[:, 0], states[:, 1], states[:, 2], self._cav_length)
-            threshold = self.config.match_threshold_m
-            for vid, x, y, a in zip(self.cav_ids, fx.tolist(), fy.tolist(), angle.tolist(), strict=True):
-                if vid not in self._cav_lost:
-                    libsumo.vehicle.moveToXY(vid, "", -1, x, y, a, _KEEP_ROUTE, threshold)
-        self._guard(libsumo.simulationStep)
+            fronts = self._place_cavs(cav_states)
+        else:
+            self._cav_speed[:] = np.nan
+        self._replay.place(self.step_index + 1)
+        libsumo.simulationStep()
         self._apply_log()
+        self._collisions = tuple((c.collider, c.victim, c.type) for c in libsumo.simulation.getCollisions())
         arrived = libsumo.simulation.getArrivedIDList()
         if arrived:
-            self._cav_lost |= set(arrived) & set(self.cav_ids)
+            self._replay.arrived(arrived)
+            for vid in self._cav_set.intersection(arrived) - set(self._lost):
+                self._lost[vid] = f"arrived at the end of its route at t={self.time:.1f} s"
+        if fronts is not None:
+            self._drop_cavs_off_the_network(fronts)
+
+    def _place_cavs(self, states: np.ndarray) -> np.ndarray:
+        """moveToXY for every CAV still in; (A, 2) the front-bumper positions asked for."""
+        fx, fy, angle = to_sumo(states[:, 0], states[:, 1], states[:, 2], self._cav_length)
+        for a, (vid, x, y, h) in enumerate(zip(self.cav_ids, fx.tolist(), fy.tolist(), angle.tolist(), strict=True)):
+            if vid in self._lost:
+                continue
+            self._cav_speed[a] = states[a, 3]
+            libsumo.vehicle.moveToXY(vid, "", -1, x, y, h, _KEEP_ROUTE, self.config.match_threshold_m)
+        return np.stack([fx, fy], axis=-1)
+
+    def _drop_cavs_off_the_network(self, fronts: np.ndarray) -> None:
+        """A CAV SUMO placed off the network (lane "") and farther than the match threshold from every lane has
+        left: removed from SUMO and reported lost, never kept as a vehicle nobody sees."""
+        threshold = self.config.match_threshold_m
+        for a, vid in enumerate(self.cav_ids):
+            if vid in self._lost or libsumo.vehicle.getLaneID(vid) != "":
+                continue
+            x, y = fronts[a]
+            if self.net.getNeighboringLanes(x, y, threshold):
+                continue  # off the road but near it: followed exactly, the off-road penalty is for this
+            gap = min((d for _, d in self.net.getNeighboringLanes(x, y, 10 * threshold)), default=math.inf)
+            far = f"{gap:.0f} m" if math.isfinite(gap) else f"more than {10 * threshold:g} m"
+            libsumo.vehicle.remove(vid)
+            self._lost[vid] = (f"left the network at t={self.time:.1f} s: planned {far} from the nearest lane "
+                               f"(match threshold {threshold:g} m)")
+            self._cav_speed[a] = np.nan
 
     def execute(self, cav_states: np.ndarray) -> list[Snapshot]:
         """Follow planned CAV states (A, T, 4) for T steps; the snapshot after each step."""
@@ -443,66 +495,37 @@ class CoSim:
             for tls in bundle.signals.tls_ids:
                 libsumo.trafficlight.setProgram(tls, "0")
 
-    def _guard(self, fn):
-        try:
-            return fn()
-        except libsumo.TraCIException as err:
-            raise SimulationError(f"{self.source.name}: SUMO error at t={self.time:.1f}: {err}") from None
-
     # --- branching ------------------------------------------------------------------------------
 
     def branch(self, candidates: np.ndarray) -> BranchResult:
-        """Run each of G candidate CAV plans (G, A, H, 4) for H steps from here, then come back exactly.
+        """Run each of G candidate CAV plans (G, A, H, 4) for H steps from here, the background reacting to each.
 
-        Background vehicles react to each candidate. speed/lane-change modes are not part of SUMO's saved
-        state, so they are re-applied after every load.
+        Each candidate runs in its own exact copy of the simulation (a forked child; ``branch_workers`` at a
+        time), so twin candidates give identical rollouts, a second call gives the same result to the bit,
+        and this simulation goes on exactly as if no branch had run.
         """
-        state = self.save_state()
+        candidates = np.asarray(candidates, np.float64)
+        if candidates.ndim != 4 or candidates.shape[1] != len(self.cav_ids) or candidates.shape[3] != 4:
+            raise ValueError(f"branch: candidates must be (G, A={len(self.cav_ids)}, H, 4), got {candidates.shape}")
+        self._require_running()
+        with self._sumo("SUMO error while reading the state"):
+            start = self._state()
+        workers = self.config.branch_workers or available_cpus()
         try:
-            return self.branch_from(state, candidates)
-        finally:
-            self._load(state, self._saved_lost)
+            runs = fork_map(lambda g: self._rollout(candidates[g]), len(candidates), workers)
+        except ForkError as err:
+            raise SimulationError(f"{self.source.name}: branch candidate {err}") from None
+        return _branch_result(start, runs, self._cav_length, self._sizes, self.cav_ids)
 
-    def save_state(self) -> str:
-        """Save the simulation state to this CoSim's state file; its path, which another process started
-        with the same scenario can load (see `branch_from` and `scorp_sumo.sim.workers.parallel_branch`)."""
-        self._guard(lambda: libsumo.simulation.saveState(self._state_file))
-        self._saved_lost = set(self._cav_lost)
-        return self._state_file
-
-    def branch_from(self, state_file: str, candidates: np.ndarray, cav_ids: tuple[str, ...] | None = None,
-                    lost: set[str] | None = None) -> BranchResult:
-        """Rollouts of G candidates (G, A, H, 4), each from the saved state ``state_file``.
-
-        ``cav_ids`` / ``lost``: the CAVs of the process that saved the state (default: this one's).
-        Leaves the simulation wherever the last candidate ended.
-        """
-        if cav_ids is not None:
-            self.cav_ids = tuple(cav_ids)
-        lost = self._saved_lost if lost is None else set(lost)
-        g_count, a_count = candidates.shape[:2]
-        if a_count != len(self.cav_ids):
-            raise ValueError(f"branch: candidates plan {a_count} CAVs, the episode has {len(self.cav_ids)}")
-        steps: list[list[tuple[np.ndarray, np.ndarray, int]]] = []
-        for g in range(g_count):
-            # Every candidate starts from the loaded state (saved with 6 decimals), the first one
-            # too, so that the same candidate gives bit-identical rollouts whatever its index.
-            self._load(state_file, lost)
-            row = []
-            for h in range(candidates.shape[2]):
-                self.step(candidates[g, :, h])
-                _, raw, valid = self._read()
-                _, replay = self._replay()
-                row.append((np.concatenate([raw, replay]), np.concatenate([valid, np.ones(len(replay), bool)]),
-                            len(raw)))
-            steps.append(row)
-        return _stack_branches(steps, a_count)
-
-    def _load(self, state_file: str, lost: set[str]) -> None:
-        self._guard(lambda: libsumo.simulation.loadState(state_file))
-        self._cav_lost = set(lost)
-        self._own_cavs()
-        self._apply_log()
+    def _rollout(self, plan: np.ndarray) -> tuple[list[_State], list[tuple], dict[str, str]]:
+        """In a forked child: follow one plan (A, H, 4); the state after each step."""
+        states, collisions = [], []
+        for h in range(plan.shape[1]):
+            self.step(plan[:, h])
+            with self._sumo("SUMO error while reading the state"):
+                states.append(self._state())
+            collisions.append(self._collisions)
+        return states, collisions, self._lost
 
     # --- references for ADE ---------------------------------------------------------------------
 
@@ -521,58 +544,85 @@ class CoSim:
         return out, valid
 
     def _sumo_reference(self) -> tuple[np.ndarray, np.ndarray]:
-        """SUMO's own continuation of the start state (no CAV control), then back to the start."""
-        steps = self.config.episode_steps
-        state = self.save_state()
-        out, valid = np.zeros((len(self.cav_ids), steps, 3)), np.zeros((len(self.cav_ids), steps), bool)
-        for vid in self.cav_ids:  # SUMO drives them in the reference
-            libsumo.vehicle.setSpeedMode(vid, 31)
-            libsumo.vehicle.setLaneChangeMode(vid, 1621)
-        for k in range(steps):
-            self._guard(libsumo.simulationStep)
-            present = set(libsumo.vehicle.getIDList())
-            for a, vid in enumerate(self.cav_ids):
-                if vid in present:
-                    out[a, k] = self._vehicle_pose(vid)[:3]
-                    valid[a, k] = True
-        self._load(state, self._saved_lost)
-        return out, valid
+        """SUMO's own continuation of the start state (SUMO drives the CAVs too), in a forked copy."""
+
+        def continuation(_: int) -> tuple[np.ndarray, np.ndarray, str]:
+            for vid in self.cav_ids:
+                libsumo.vehicle.setSpeedMode(vid, 31)
+                libsumo.vehicle.setLaneChangeMode(vid, 1621)
+            out = np.zeros((len(self.cav_ids), self.config.episode_steps, 4))
+            valid = np.zeros(out.shape[:2], bool)
+            try:
+                for k in range(self.config.episode_steps):
+                    self.step()
+                    states, valid[:, k] = self.cav_states()
+                    out[:, k] = states
+            except SimulationError as err:  # the reference ends there; the episode will meet the error itself
+                return out[..., :3], valid, str(err)
+            return out[..., :3], valid, ""
+
+        try:
+            poses, valid, failure = fork_map(continuation, 1)[0]
+        except ForkError as err:
+            raise SimulationError(f"{self.source.name}: SUMO's reference continuation: {err}") from None
+        if failure:
+            self._log_line(f"SUMO's reference continuation (the ADE reference) stopped early: {failure}")
+        return poses, valid
 
 
-def _replay_table(bundle: Bundle | None) -> dict[int, tuple[list[str], np.ndarray]]:
-    """Per log step, the replayed agents' ids and (R, 7) rows x, y, heading, speed, length, width, kind
-    (built once: the log does not change)."""
-    if bundle is None:
-        return {}
-    t = bundle.tracks
-    index = np.concatenate([t.where("replay"), t.where("parked")])
-    ids = [f"log{int(t.ids[i])}" for i in index]
-    kind = np.array([_WOMD_KIND.get(int(t.object_type[i]), len(AGENT_TYPES) - 1) for i in index], np.float64)
-    table = {}
-    for k in range(bundle.num_steps):
-        present = t.valid[index, k]
-        i = index[present]
-        rows = np.stack([t.x[i, k], t.y[i, k], t.heading[i, k], np.hypot(t.vx[i, k], t.vy[i, k]),
-                         t.length[i, k], t.width[i, k], kind[present]], axis=1)
-        table[k] = ([ids[j] for j in np.flatnonzero(present)], rows)
-    return table
+class _SumoCall:
+    """See `CoSim._sumo`."""
+
+    def __init__(self, sim: CoSim, what: str) -> None:
+        self.sim, self.what = sim, what
+
+    def __enter__(self) -> None:
+        self._offset = self.sim._log.size()
+        self._capture = self.sim._log.capture()
+        self._capture.__enter__()
+
+    def __exit__(self, kind, err, tb) -> bool:
+        self._capture.__exit__(kind, err, tb)
+        if kind is None or not issubclass(kind, _SUMO_ERRORS):
+            return False
+        sim = self.sim
+        reasons = [r for r in sim._log.errors_since(self._offset) if r not in str(err)]
+        message = "; ".join([str(err).strip(), *reasons]) or type(err).__name__
+        try:
+            where = f" at step {sim.step_index} (t={sim.time:.1f} s)" if sim.running else ""
+        except _SUMO_ERRORS:
+            where = ""
+        if isinstance(err, libsumo.FatalTraCIError) or self.what.startswith("SUMO could not start"):
+            sim.close()  # nothing is left to step
+        raise SimulationError(f"{sim.source.name}: {self.what}{where}: {message}") from None
 
 
-def _stack_branches(steps: list[list[tuple[np.ndarray, np.ndarray, int]]], a_count: int) -> BranchResult:
-    """Per candidate and step: (N, 7) raw rows, validity (N,), and how many leading rows are SUMO vehicles
-    (front bumper and SUMO angle; the replayed agents after them are centred already) → one padded
-    BranchResult, poses converted in one vectorised pass."""
-    g_count, horizon = len(steps), len(steps[0])
-    n_max = max(raw.shape[0] for row in steps for raw, _, _ in row)
-    raw = np.zeros((g_count, horizon, n_max, 7))
-    valid = np.zeros((g_count, horizon, n_max), bool)
-    sumo = np.zeros((g_count, horizon, n_max), bool)  # rows whose pose is SUMO's front bumper and angle
-    for g, row in enumerate(steps):
-        for h, (r, v, n_sumo) in enumerate(row):
-            raw[g, h, : len(r)], valid[g, h, : len(v)], sumo[g, h, :n_sumo] = r, v, True
-    x, y, heading = from_sumo(raw[..., 0], raw[..., 1], raw[..., 2], raw[..., 4])
-    x, y, heading = (np.where(sumo, a, b) for a, b in ((x, raw[..., 0]), (y, raw[..., 1]), (heading, raw[..., 2])))
-    boxes = np.stack([x, y, heading, raw[..., 4], raw[..., 5]], axis=-1)  # (G, H, N, 5)
-    cav = np.concatenate([boxes[:, :, :a_count, :3], raw[:, :, :a_count, 3:4]], axis=-1)
-    return BranchResult(cav, valid[:, :, :a_count], raw[0, 0, :a_count, 4:6].copy(), boxes[:, :, a_count:],
-                        raw[:, :, a_count:, 6].astype(np.int64), valid[:, :, a_count:])
+def _branch_result(start: _State, runs: list[tuple[list[_State], list[tuple], dict[str, str]]],
+                   cav_length: np.ndarray, sizes: dict[str, tuple[float, float, int]],
+                   cav_ids: tuple[str, ...]) -> BranchResult:
+    """The start state and each candidate's states → one BranchResult with a fixed row per agent."""
+    a_count, g_count, horizon = len(cav_ids), len(runs), len(runs[0][0])
+    steps = horizon + 1
+    column: dict[str, int] = {}
+    kinds, sources = [], []
+    for state in [start, *(s for states, _, _ in runs for s in states)]:
+        for i in range(a_count, len(state.ids)):
+            if state.ids[i] not in column:
+                column[state.ids[i]] = len(column)
+                kinds.append(state.rows[i, 6])
+                sources.append(state.source[i])
+    b_count = len(column)
+    cav = np.zeros((g_count, a_count, steps, 4))
+    cav_valid = np.zeros((g_count, a_count, steps), bool)
+    others = np.zeros((g_count, b_count, steps, 5))
+    others_valid = np.zeros((g_count, b_count, steps), bool)
+    for g, (states, _, _) in enumerate(runs):
+        for h, state in enumerate([start, *states]):
+            cav[g, :, h], cav_valid[g, :, h] = state.rows[:a_count, :4], state.valid[:a_count]
+            cols = np.fromiter((column[v] for v in state.ids[a_count:]), np.int64, len(state.ids) - a_count)
+            others[g, cols, h] = state.rows[a_count:, [0, 1, 2, 4, 5]]
+            others_valid[g, cols, h] = state.valid[a_count:]
+    cav_size = np.stack([cav_length, [sizes[v][1] for v in cav_ids]], axis=-1).reshape(a_count, 2)
+    return BranchResult(cav, cav_valid, cav_size, tuple(column), np.array(kinds, np.int64),
+                        np.array(sources, np.int8), others, others_valid, tuple(lost for _, _, lost in runs),
+                        tuple(tuple(collisions) for _, collisions, _ in runs))

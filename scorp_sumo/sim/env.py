@@ -24,7 +24,7 @@ from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
 from scorp_sumo.metrics import OffroadMap, Reward, RewardConfig, Routes, planning_reward
 from scorp_sumo.scene import SceneConfig, SceneContext, build_context, select_agents
-from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, Snapshot
+from scorp_sumo.sim.cosim import BranchResult, CoSim, ScenarioSource, SimConfig, Snapshot
 
 
 @dataclass(frozen=True)
@@ -46,10 +46,8 @@ class ScorpEnv:
         source = scenario if isinstance(scenario, ScenarioSource) else ScenarioSource.open(scenario)
         self.config = config
         self.sim = CoSim(source, config.sim)
-        edges = source.bundle.map.polylines("road_edge") if source.bundle else []
-        # The drivable area once per scenario: SUMO lanes and junctions, plus the WOMD road edges where present.
-        self.road = OffroadMap.build(drivable_area(self.sim.net),
-                                     road_edges=RoadEdgeIndex.from_polylines(edges) if edges else None)
+        self.road: OffroadMap | None = None  # built at the first reset, for the CAVs' vehicle classes
+        self._road_classes: tuple[str, ...] = ()
         self.routes: Routes | None = None
         self._start = 0.0
         self._last: Snapshot | None = None
@@ -64,6 +62,9 @@ class ScorpEnv:
         del options  # no reset options yet; accepted for the Gymnasium signature
         snap = self.sim.reset(seed)
         self.routes = Routes.from_polylines([self.sim.route_polyline(v) for v in self.sim.cav_ids])
+        classes = self.sim.cav_vehicle_classes()
+        if self.road is None or classes != self._road_classes:
+            self.road, self._road_classes = road_map(self.sim, classes), classes
         self._start, self._last = snap.time, snap
         return self.observe(snap), self._info(snap, [], {})
 
@@ -90,16 +91,44 @@ class ScorpEnv:
         self.sim.close()
 
 
+def road_map(sim: CoSim, vclasses: tuple[str, ...]) -> OffroadMap:
+    """Where the CAVs may drive: the SUMO lanes their vehicle classes may use and the junctions, plus the WOMD
+    road edges where the scenario has them."""
+    bundle = sim.source.bundle
+    edges = bundle.map.polylines("road_edge") if bundle else []
+    return OffroadMap.build(drivable_area(sim.net, vclasses),
+                            road_edges=RoadEdgeIndex.from_polylines(edges) if edges else None)
+
+
+def branch_reward(result: BranchResult, routes: Routes, road: OffroadMap | None, config: RewardConfig) -> Reward:
+    """R_ENV of each branch candidate over its horizon, the background as SUMO drove it in that candidate."""
+    g, a, t, _ = result.cav.shape
+    boxes = np.concatenate([result.cav[..., :3], np.broadcast_to(result.cav_size[None, :, None], (g, a, t, 2))], -1)
+    return planning_reward(boxes, result.cav[..., 3], result.cav_valid, result.others, result.others_valid, routes,
+                           road, dataclasses.replace(config, horizon=t - 1))
+
+
+def stack_snapshots(snaps: list[Snapshot]) -> tuple[np.ndarray, ...]:
+    """Consecutive snapshots (same CAVs) → agent-major arrays with one row per agent over all of them:
+    ctrl_boxes (A, S, 5), ctrl_speed (A, S), ctrl_valid (A, S), bg_boxes (B, S, 5), bg_valid (B, S), and the
+    background ids (B,), as `scorp_sumo.metrics.episode_metrics` and `planning_reward` take them."""
+    n, steps = snaps[0].num_cavs, len(snaps)
+    column: dict[str, int] = {}
+    for snap in snaps:
+        for vid in snap.ids[n:]:
+            column.setdefault(vid, len(column))
+    ctrl_boxes, ctrl_speed, ctrl_valid = np.zeros((n, steps, 5)), np.zeros((n, steps)), np.zeros((n, steps), bool)
+    bg_boxes, bg_valid = np.zeros((len(column), steps, 5)), np.zeros((len(column), steps), bool)
+    for k, snap in enumerate(snaps):
+        boxes = snap.boxes()
+        ctrl_boxes[:, k], ctrl_speed[:, k], ctrl_valid[:, k] = boxes[:n], snap.agents.speed[:n], snap.agents.valid[:n]
+        rows = [column[v] for v in snap.ids[n:]]
+        bg_boxes[rows, k], bg_valid[rows, k] = boxes[n:], snap.agents.valid[n:]
+    return ctrl_boxes, ctrl_speed, ctrl_valid, bg_boxes, bg_valid, tuple(column)
+
+
 def chunk_reward(snaps: list[Snapshot], routes: Routes, road: OffroadMap | None, config: RewardConfig) -> Reward:
     """R_ENV of the CAVs over consecutive snapshots (the first one is the state before the chunk)."""
-    n = snaps[0].num_cavs
-    b = max(len(s.ids) - n for s in snaps)
-    t = len(snaps)
-    boxes, speed, valid = np.zeros((1, n, t, 5)), np.zeros((1, n, t)), np.zeros((1, n, t), bool)
-    others, others_valid = np.zeros((1, b, t, 5)), np.zeros((1, b, t), bool)
-    for k, snap in enumerate(snaps):
-        every = snap.boxes()
-        boxes[0, :, k], speed[0, :, k], valid[0, :, k] = every[:n], snap.agents.speed[:n], snap.agents.valid[:n]
-        m = len(snap.ids) - n
-        others[0, :m, k], others_valid[0, :m, k] = every[n:], snap.agents.valid[n:]
-    return planning_reward(boxes, speed, valid, others, others_valid, routes, road, config)
+    ctrl_boxes, ctrl_speed, ctrl_valid, bg_boxes, bg_valid, _ = stack_snapshots(snaps)
+    return planning_reward(ctrl_boxes[None], ctrl_speed[None], ctrl_valid[None], bg_boxes[None], bg_valid[None],
+                           routes, road, config)

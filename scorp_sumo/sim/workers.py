@@ -23,9 +23,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
-from scorp_sumo.sim.cosim import BranchResult, CoSim, ScenarioSource, SimConfig, SimulationError
+from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 
 
 @dataclass(frozen=True)
@@ -249,46 +247,6 @@ class RayWorkerPool:
 
     def __exit__(self, *_exc) -> None:
         self.close()
-
-
-def _branch_job(sim: CoSim, job: Job) -> BranchResult:
-    """Worker side of `parallel_branch`: candidates from the state file another process saved."""
-    if not sim.running:
-        sim.reset()
-    return sim.branch_from(job.option("state"), job.option("candidates"), job.option("cav_ids"), job.option("lost"))
-
-
-def parallel_branch(pool: WorkerPool | RayWorkerPool, sim: CoSim, candidates: np.ndarray) -> BranchResult:
-    """`CoSim.branch` with the G candidates (G, A, H, 4) spread over the pool's workers.
-
-    The state is saved once here and loaded by every worker (same scenario files, so the state file is
-    valid there); results are the same as `sim.branch(candidates)`. ``sim`` stays where it is.
-    """
-    state = sim.save_state()
-    parts = [p for p in np.array_split(np.arange(len(candidates)), len(pool.pids)) if p.size]
-    jobs = [Job(str(sim.source.path), i, (("state", state), ("candidates", candidates[p]), ("cav_ids", sim.cav_ids),
-                                          ("lost", sim.lost_cavs))) for i, p in enumerate(parts)]
-    results = sorted(pool.run(_branch_job, jobs), key=lambda r: r.job.seed)
-    failed = [r for r in results if not r.ok]
-    if failed:
-        raise SimulationError(f"{sim.source.name}: parallel branch failed in a worker: {failed[0].error}")
-    return merge_branches([r.value for r in results])
-
-
-def merge_branches(parts: list[BranchResult]) -> BranchResult:
-    """Concatenate branch results along G, padding the background agents to the largest count."""
-    b_max = max(p.others.shape[2] for p in parts)
-
-    def pad(x: np.ndarray) -> np.ndarray:
-        widths = [(0, 0)] * x.ndim
-        widths[2] = (0, b_max - x.shape[2])
-        return np.pad(x, widths)
-
-    return BranchResult(
-        cav=np.concatenate([p.cav for p in parts]), cav_valid=np.concatenate([p.cav_valid for p in parts]),
-        cav_size=parts[0].cav_size, others=np.concatenate([pad(p.others) for p in parts]),
-        others_kind=np.concatenate([pad(p.others_kind) for p in parts]),
-        others_valid=np.concatenate([pad(p.others_valid) for p in parts]))
 
 
 def scenario_jobs(scenarios: Iterable[str | Path], seeds: Iterable[int]) -> list[Job]:

@@ -1,0 +1,56 @@
+"""Which vehicles the planner controls (the CAVs), chosen once at the episode start.
+
+A converted bundle has roles (the SDC, tracks_to_predict, objects_of_interest); a plain .sumocfg has
+none, so there the default is the vehicles nearest the network centre. Every selection but an explicit
+id list leaves at least one present vehicle to SUMO, so that something reacts to the CAVs.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+CAV_SELECTIONS = ("roles", "sdc", "nearest", "radius", "all")
+
+
+def choose_cavs(selection: str, present: list[str], xy: np.ndarray, *, role_rank: dict[str, int] | None,
+                centre: np.ndarray, num_cavs: int, radius_m: float, max_cavs: int, explicit: tuple[str, ...] = ()
+                ) -> tuple[tuple[str, ...], str]:
+    """The CAV ids, in order, and a sentence saying how they were chosen.
+
+    present: the vehicles SUMO has now; xy (N, 2) their positions; role_rank: bundle roles (0 SDC,
+    1 tracks_to_predict, 2 objects_of_interest), None for a plain .sumocfg; centre: what 'nearest' and
+    'radius' measure from when there is no SDC (the network centre).
+    """
+    if explicit:
+        chosen = [v for v in explicit if v in present][:max_cavs]
+        missing = [v for v in explicit if v not in present]
+        how = "listed by --cavs" + (f"; not present at the start: {', '.join(missing)}" if missing else "")
+        return tuple(chosen), how
+    sdc = [v for v in present if role_rank and role_rank.get(v) == 0]
+    if role_rank is None and selection in ("roles", "sdc"):
+        how = f"a plain .sumocfg has no roles, so the {num_cavs} nearest the network centre"
+        selection = "nearest"
+    elif selection == "roles":
+        chosen = sorted((v for v in present if role_rank.get(v, 3) < 3), key=lambda v: (role_rank[v], v))
+        how = "the SDC, tracks_to_predict and objects_of_interest"
+    elif selection == "sdc":
+        chosen, how = sdc, "the SDC"
+    else:
+        how = ""
+    if selection in ("nearest", "radius", "all"):
+        origin = xy[present.index(sdc[0])] if sdc else centre
+        where = "the SDC" if sdc else "the network centre"
+        d = np.hypot(*(xy - origin).T) if len(present) else np.zeros(0)
+        order = np.argsort(d, kind="stable")
+        if selection == "radius":
+            order = order[d[order] <= radius_m]
+            how = how or f"every vehicle within {radius_m:g} m of {where}"
+        elif selection == "nearest":
+            order = order[:num_cavs]
+            how = how or f"the {num_cavs} nearest {where}"
+        else:
+            how = "every vehicle present"
+        chosen = [present[i] for i in order]
+        if len(present) > 1:
+            chosen = chosen[: len(present) - 1]  # leave SUMO at least one vehicle to react
+    return tuple(chosen[:max_cavs]), how
