@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
-from scorp_sumo.scene import MAP_TYPES, TL_STATES
+from scorp_sumo.scene_arrays import MAP_TYPES, TL_STATES
 
 # SUMO link state characters → TL_STATES index.
 _TL_CHAR = {"r": 1, "R": 1, "s": 1, "u": 2, "y": 2, "Y": 2, "g": 3, "G": 3, "o": 0, "O": 0}

@@ -17,15 +17,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 import torch
 
-# Agent types (agent_type) and traffic-light states (tl_state) as the planner embeds them.
-AGENT_TYPES = ("vehicle", "pedestrian", "cyclist", "other")
-TL_STATES = ("unknown", "red", "yellow", "green")
-# Polyline types (map_type): lanes by what uses them, then lines, edges and areas.
-MAP_TYPES = (
-    "lane_vehicle", "lane_internal", "lane_bike",
-    "line_broken_white", "line_solid_white", "line_double_white", "line_broken_yellow", "line_solid_yellow",
-    "line_double_yellow", "line_unknown", "road_edge", "crosswalk", "speed_bump", "driveway",
-)
+from scorp_sumo.scene_arrays import AgentArrays
 
 
 @dataclass
@@ -107,25 +99,6 @@ class SceneConfig:
         for name in ("num_agents", "num_polylines", "points_per_polyline", "num_lights", "horizon"):
             if getattr(self, name) < 1 or (name == "points_per_polyline" and self.points_per_polyline < 2):
                 raise ValueError(f"SceneConfig.{name} must be positive (points_per_polyline >= 2)")
-
-
-@dataclass(frozen=True)
-class AgentArrays:
-    """The agents at one moment, in SUMO coordinates (box centres); every array is (N,)."""
-
-    x: np.ndarray
-    y: np.ndarray
-    heading: np.ndarray  # radians CCW from +x
-    speed: np.ndarray
-    length: np.ndarray
-    width: np.ndarray
-    kind: np.ndarray  # index into AGENT_TYPES
-    controlled: np.ndarray  # bool
-    valid: np.ndarray  # bool
-
-    @property
-    def pose(self) -> np.ndarray:
-        return np.stack([self.x, self.y, self.heading], axis=-1)
 
 
 def _to_frame(xy: np.ndarray, heading: np.ndarray | None, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:

@@ -2,19 +2,28 @@
 
     python scripts/bench_cosim.py [SCENARIO] [--cavs 8] [--steps 200]
 
-SCENARIO is a bundle folder or a .sumocfg (default: the bundled intersection scenario).
+SCENARIO is a bundle folder or a .sumocfg (default: the bundled grid_actuated scenario, with random
+flows, sigma > 0, actuated lights and persons).
 (a) closed-loop stepping: CoSim.step + snapshot against a bare loop of the same moveToXY calls,
     simulationStep and position/angle/speed getters for every vehicle, best of 5 alternating runs
     (target: at most 1.3x);
-(b) branching: one save + G=10 candidates x 40 steps, CoSim.branch against bare
-    saveState/loadState/moveToXY/step/getter calls (target: at most 1.2x);
+(b) branching G=10 candidates x 40 steps, best of 5 alternating runs. With one core (the process pinned
+    to one CPU): CoSim.branch (exact: a forked copy per candidate) against bare libsumo doing the same
+    steps from a saveState/loadState restore (what plain libsumo offers; not exact on such scenarios:
+    the figure printed is how far two loads of the same candidate drift apart) (target: at most 1.2x),
+    and against the same steps with no restore at all (a floor no branching can reach). Then the
+    candidates spread over 2 cores against one (target: at least 1.7x faster);
 (c) episode throughput with 1 and 2 worker processes (target: 1.7x on 2 cores).
+The co-simulation does not load torch; --torch loads it first, as a process that also runs the planner
+has it (forking such a process costs about twice as much).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
+import os
 import tempfile
 import time
 from pathlib import Path
@@ -24,10 +33,10 @@ import numpy as np
 
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.poses import heading_to_sumo_angle
-from scorp_sumo.sim.workers import Job, WorkerPool, parallel_branch
+from scorp_sumo.sim.workers import Job, WorkerPool
 
 ROOT = Path(__file__).resolve().parents[1]
-DEFAULT = ROOT / "networks" / "sumo" / "intersection" / "intersection.sumocfg"
+DEFAULT = ROOT / "networks" / "sumo" / "grid_actuated" / "grid_actuated.sumocfg"
 
 
 def constant_velocity(state: np.ndarray, steps: int, dt: float = 0.1) -> np.ndarray:
@@ -41,7 +50,7 @@ def constant_velocity(state: np.ndarray, steps: int, dt: float = 0.1) -> np.ndar
 def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], signals: dict[str, str]
               ) -> list[tuple]:
     """What a hand-written libsumo loop does per step: move the CAVs, set the logged signals, step, read
-    every vehicle."""
+    every vehicle and every person on foot."""
     for tls, state in signals.items():
         libsumo.trafficlight.setRedYellowGreenState(tls, state)
     for a, vid in enumerate(cavs):
@@ -49,8 +58,11 @@ def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], si
         libsumo.vehicle.moveToXY(vid, "", -1, x + 0.5 * lengths[a] * math.cos(h),
                                  y + 0.5 * lengths[a] * math.sin(h), float(heading_to_sumo_angle(h)), 7)
     libsumo.simulationStep()
-    return [(*libsumo.vehicle.getPosition(v), libsumo.vehicle.getAngle(v), libsumo.vehicle.getSpeed(v))
-            for v in libsumo.vehicle.getIDList()]
+    person = libsumo.person
+    return [*((*libsumo.vehicle.getPosition(v), libsumo.vehicle.getAngle(v), libsumo.vehicle.getSpeed(v))
+              for v in libsumo.vehicle.getIDList()),
+            *((*person.getPosition(p), person.getAngle(p), person.getSpeed(p))
+              for p in person.getIDList() if not person.getVehicle(p))]
 
 
 def logged_signals(sim: CoSim) -> dict[str, str]:
@@ -76,36 +88,96 @@ def bench_stepping(sim: CoSim, steps: int, rounds: int = 5) -> tuple[float, floa
         cavs = sim.cav_ids
         lengths = [libsumo.vehicle.getLength(v) for v in cavs]
         plan = constant_velocity(sim.cav_states()[0], steps)
-        t0 = time.perf_counter()
-        for t in range(steps):
-            bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
-        bare.append((time.perf_counter() - t0) / steps)
+        with quiet():
+            t0 = time.perf_counter()
+            for t in range(steps):
+                bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
+            bare.append((time.perf_counter() - t0) / steps)
     return min(ours), min(bare)
 
 
-def bench_branch(sim: CoSim, g: int, horizon: int, reps: int) -> tuple[float, float]:
+@contextlib.contextmanager
+def quiet():
+    """SUMO's warnings (written to descriptors 1 and 2) to /dev/null, as CoSim sends them to its log."""
+    saved, null = (os.dup(1), os.dup(2)), os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
+    os.dup2(null, 2)
+    try:
+        yield
+    finally:
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        for fd in (*saved, null):
+            os.close(fd)
+
+
+@contextlib.contextmanager
+def one_core():
+    """This process (and every child it forks) on one CPU."""
+    cpus = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(cpus)})
+    try:
+        yield
+    finally:
+        os.sched_setaffinity(0, cpus)
+
+
+def bare_branches(sim: CoSim, candidates: np.ndarray, state_file: str) -> list[np.ndarray]:
+    """Plain libsumo branching: save, then per candidate load and step; positions of every vehicle per step."""
+    cavs, (_, _, horizon, _) = sim.cav_ids, candidates.shape
+    lengths = [libsumo.vehicle.getLength(v) for v in cavs]
+    libsumo.simulation.saveState(state_file)
+    out = []
+    for plan in candidates:
+        libsumo.simulation.loadState(state_file)
+        for vid in cavs:
+            libsumo.vehicle.setSpeedMode(vid, 0)
+            libsumo.vehicle.setLaneChangeMode(vid, 0)
+        rows = [bare_step(cavs, plan[:, t], lengths, logged_signals(sim)) for t in range(horizon)]
+        out.append(rows)
+    libsumo.simulation.loadState(state_file)
+    return out
+
+
+def drift(a: list, b: list) -> float:
+    """Largest distance (m) between the same vehicle's positions in two bare rollouts (inf: other vehicles)."""
+    worst = 0.0
+    for step_a, step_b in zip(a, b, strict=True):
+        if len(step_a) != len(step_b):
+            return math.inf
+        worst = max([worst, *(math.dist(p[:2], q[:2]) for p, q in zip(step_a, step_b, strict=True))])
+    return worst
+
+
+def bench_branch(sim: CoSim, g: int, horizon: int, rounds: int = 5) -> dict[str, float]:
     sim.reset()
     candidates = np.repeat(constant_velocity(sim.cav_states()[0], horizon)[None], g, axis=0)
-    t0 = time.perf_counter()
-    for _ in range(reps):
-        sim.branch(candidates)
-    ours = (time.perf_counter() - t0) / reps
-    cavs = sim.cav_ids
-    lengths = [libsumo.vehicle.getLength(v) for v in cavs]
     state_file = str(Path(tempfile.mkdtemp()) / "bare.xml")
-    t0 = time.perf_counter()
-    for _ in range(reps):
-        libsumo.simulation.saveState(state_file)
-        for c in range(g):
-            libsumo.simulation.loadState(state_file)
-            for vid in cavs:
-                libsumo.vehicle.setSpeedMode(vid, 0)
-                libsumo.vehicle.setLaneChangeMode(vid, 0)
-            for t in range(horizon):
-                bare_step(cavs, candidates[c][:, t], lengths, logged_signals(sim))
-        libsumo.simulation.loadState(state_file)
-    bare = (time.perf_counter() - t0) / reps
-    return ours, bare
+    ours, bare, spread = [], [], []
+    with one_core():
+        for _ in range(rounds):
+            t0 = time.perf_counter()
+            sim.branch(candidates, workers=1)
+            ours.append(time.perf_counter() - t0)
+            with quiet():
+                t0 = time.perf_counter()
+                runs = bare_branches(sim, candidates, state_file)
+                bare.append(time.perf_counter() - t0)
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        sim.branch(candidates, workers=2)
+        spread.append(time.perf_counter() - t0)
+    with one_core():  # the floor: the same steps straight on, no restore (this moves the simulation: last)
+        cavs, lengths = sim.cav_ids, [libsumo.vehicle.getLength(v) for v in sim.cav_ids]
+        with quiet():
+            t0 = time.perf_counter()
+            for plan in candidates:
+                for t in range(horizon):
+                    bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
+            floor = time.perf_counter() - t0
+    sim.reset()
+    return {"ours": min(ours), "bare": min(bare), "spread": min(spread), "floor": floor,
+            "drift": drift(runs[0], runs[1])}
 
 
 def episode(sim: CoSim, job: Job) -> float:
@@ -134,25 +206,25 @@ def main() -> None:
     parser.add_argument("--cavs", type=int, default=8)
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--episodes", type=int, default=12)
+    parser.add_argument("--torch", action="store_true", help="load torch first, as a planner's process has it")
     args = parser.parse_args()
-    config = SimConfig(cav_selection="all", max_cavs=args.cavs, start_time=60.0)
+    if args.torch:
+        import torch  # noqa: F401  (only its weight in this process matters here)
+    config = SimConfig(cav_selection="nearest", num_cavs=args.cavs, start_time=60.0)
     with CoSim(ScenarioSource.open(args.scenario), config) as sim:
         sim.reset()
-        print(f"scenario {sim.source.name}: {len(sim.cav_ids)} CAVs, {len(libsumo.vehicle.getIDList())} vehicles")
+        print(f"scenario {sim.source.name}: {len(sim.cav_ids)} CAVs, {len(libsumo.vehicle.getIDList())} vehicles, "
+              f"{len(libsumo.person.getIDList())} persons; torch {'loaded' if args.torch else 'not loaded'}")
         ours, bare = bench_stepping(sim, args.steps)
         print(f"(a) stepping   : CoSim {ours * 1e3:7.3f} ms/step, bare libsumo {bare * 1e3:7.3f} ms/step, "
               f"ratio {ours / bare:.2f}x (target <= 1.3x)")
-        ours, bare = bench_branch(sim, 10, 40, 3)
-        print(f"(b) branching  : CoSim {ours * 1e3:7.1f} ms, bare libsumo {bare * 1e3:7.1f} ms "
-              f"(save + 10 x 40 steps), ratio {ours / bare:.2f}x (target <= 1.2x)")
-        with WorkerPool(2, config) as pool:
-            candidates = np.repeat(constant_velocity(sim.cav_states()[0], 40)[None], 10, axis=0)
-            parallel_branch(pool, sim, candidates)  # warm-up: the workers start their simulations
-            t0 = time.perf_counter()
-            for _ in range(3):
-                parallel_branch(pool, sim, candidates)
-            spread = (time.perf_counter() - t0) / 3
-        print(f"    spread over 2 workers: {spread * 1e3:7.1f} ms ({ours / spread:.2f}x faster than one process)")
+        b = bench_branch(sim, 10, 40)
+        print(f"(b) branching 10 x 40 steps, one core: CoSim {b['ours'] * 1e3:7.1f} ms (exact), bare libsumo "
+              f"save/load {b['bare'] * 1e3:7.1f} ms (two loads of one candidate drift {b['drift']:.2f} m apart), "
+              f"ratio {b['ours'] / b['bare']:.2f}x (target <= 1.2x); no restore at all {b['floor'] * 1e3:7.1f} ms, "
+              f"ratio {b['ours'] / b['floor']:.2f}x")
+        print(f"    spread over 2 cores: {b['spread'] * 1e3:7.1f} ms, {b['ours'] / b['spread']:.2f}x faster than one "
+              f"(target >= 1.7x)")
     rates = bench_workers(args.scenario, config, args.episodes)
     print(f"(c) throughput : {rates[1]:.2f} episodes/s with 1 worker, {rates[2]:.2f} with 2, "
           f"speed-up {rates[2] / rates[1]:.2f}x (target >= 1.7x on 2 cores)")

@@ -10,7 +10,8 @@ import pytest
 import torch
 
 from scorp_sumo.roadmap import RoadMap
-from scorp_sumo.scene import MAP_TYPES, AgentArrays, SceneConfig, build_context
+from scorp_sumo.scene import SceneConfig, build_context
+from scorp_sumo.scene_arrays import MAP_TYPES, AgentArrays
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.poses import from_sumo
 

@@ -22,7 +22,8 @@ from torch import nn
 
 from scorp_sumo.dynamics import ControlNormalizer, rollout
 from scorp_sumo.planner.presets import PlannerConfig
-from scorp_sumo.scene import AGENT_TYPES, MAP_TYPES, TL_STATES, SceneContext
+from scorp_sumo.scene import SceneContext
+from scorp_sumo.scene_arrays import AGENT_TYPES, MAP_TYPES, TL_STATES
 
 POS_SCALE = 30.0  # metres -> O(1) network inputs
 SPEED_SCALE = 10.0

@@ -16,19 +16,17 @@ simulation is never touched by it.
 from __future__ import annotations
 
 import itertools
-import math
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import libsumo
 import numpy as np
+import shapely
 import sumolib
-import torch
 
-from scorp_sumo.dynamics import rollout
 from scorp_sumo.roadmap import RoadMap
-from scorp_sumo.scene import AgentArrays
+from scorp_sumo.scene_arrays import AgentArrays
 from scorp_sumo.sim.fork import ForkError, available_cpus, fork_map
 from scorp_sumo.sim.poses import from_sumo, to_sumo
 from scorp_sumo.sim.replay import LogReplay
@@ -152,14 +150,33 @@ class BranchResult:
 
 
 @dataclass(frozen=True)
-class _State:
-    """Everyone in the simulation at one step, box centres: ids (N,), rows (N, 7) x, y, heading, speed, length,
-    width, kind; valid (N,); source (N,) int8. The CAV rows come first."""
+class _Raw:
+    """What one getter pass read, before any conversion: ids (CAVs first, then SUMO's vehicles, then its persons),
+    rows (front x, front y, SUMO angle, speed, length, width, kind) of the live ones, which CAVs are live, the
+    commanded CAV speeds (NaN: SUMO's), and the log step (for the replayed agents)."""
 
     ids: list[str]
+    rows: list[tuple[float, ...]]
+    live: list[bool]
+    cav_speed: np.ndarray
+    n_vehicles: int
+    step: int
+
+
+@dataclass(frozen=True)
+class _Run:
+    """The simulation at H consecutive steps, box centres. CAVs: cav (H, A, 4) x, y, heading, speed, cav_valid
+    (H, A). Everyone else present (SUMO's vehicles and persons, replayed agents), all steps one after the
+    other: rows (M, 7) x, y, heading, speed, length, width, kind, source (M,) int8, agent (M,) index into
+    names, counts (H,) rows per step."""
+
+    cav: np.ndarray
+    cav_valid: np.ndarray
+    names: list[str]
+    agent: np.ndarray
     rows: np.ndarray
-    valid: np.ndarray
     source: np.ndarray
+    counts: np.ndarray
 
 
 class CoSim:
@@ -176,16 +193,17 @@ class CoSim:
         (x0, y0), (x1, y1) = self.net.getBBoxXY()
         self._centre = np.array([(x0 + x1) / 2, (y0 + y1) / 2])
         self._first_edge = next(e.getID() for e in self.net.getEdges(withInternal=False))
-        self.net.getNeighboringLanes(*self._centre)  # builds the lane index here, not in every forked branch
+        # Lane centre lines, for how far a CAV is from every lane (built here, not in every forked branch).
+        self._lane_lines = shapely.STRtree([shapely.LineString([p[:2] for p in lane.getShape()])
+                                            for edge in self.net.getEdges(withInternal=True)
+                                            for lane in edge.getLanes() if len(lane.getShape()) >= 2])
         self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
         self._log_dir.mkdir(parents=True, exist_ok=True)
         self._log = SumoLog(self._log_dir / "sumo.log")
         self._sizes: dict[str, tuple[float, float, int]] = {}
         self._running = False
-        self._cav_ids: tuple[str, ...] = ()
-        self._cav_set: set[str] = set()
+        self.cav_ids = ()
         self._cav_length = np.zeros(0)
-        self._cav_speed = np.zeros(0)  # commanded speed of the last step, NaN where SUMO moved the CAV
         self._lost: dict[str, str] = {}
         self._collisions: tuple[tuple[str, str, str], ...] = ()
         self.selection_note = ""
@@ -210,11 +228,11 @@ class CoSim:
             "seed": str(seed), "step-length": f"{self.config.step_length}", "time-to-teleport": "-1",
             "collision.action": "warn", "collision.check-junctions": "true", "collision.mingap-factor": "0",
             "no-step-log": "true", "duration-log.disable": "true"})
-        with self._sumo("SUMO could not start"):
+        with self._sumo("SUMO could not start", (1, 2)):
             libsumo.start(cmd)
         self._running = True
         self._sizes.clear()
-        self._lost, self._collisions, self.cav_ids = {}, (), ()
+        self._lost, self._collisions, self.cav_ids = {}, (), ()  # cav_ids also resets the CAV arrays
         bundle = self.source.bundle
         start = bundle.begin_time if bundle else self.config.start_time
         with self._sumo("SUMO error"):
@@ -241,6 +259,8 @@ class CoSim:
     def cav_ids(self, ids: tuple[str, ...]) -> None:
         self._cav_ids, self._cav_set = tuple(ids), set(ids)
         self._cav_speed = np.full(len(ids), np.nan)
+        self._gone = np.zeros(len(ids), bool)  # lost CAVs, as a mask
+        self._anchor, self._slack = np.zeros((len(ids), 2)), np.full(len(ids), -1.0)  # see _drop_cavs_off_the_network
 
     @property
     def lost_cavs(self) -> dict[str, str]:
@@ -254,7 +274,7 @@ class CoSim:
     def close(self) -> None:
         if self._running:
             self._running = False
-            with self._log.capture():
+            with self._log.capture((1, 2)):
                 libsumo.close()
         self._log.close()
 
@@ -264,6 +284,12 @@ class CoSim:
     def __exit__(self, *_exc) -> None:
         self.close()
 
+    def _forked_error(self, err: ForkError, what: str) -> SimulationError:
+        """One line for a failure in a forked copy of the simulation."""
+        if err.error_type == "SimulationError":  # names the scenario, the step and SUMO's words already
+            return SimulationError(f"{err.message} (in {what})")
+        return SimulationError(f"{self.source.name}: {what} failed: {err.error_type}: {err.message}")
+
     def _require_running(self) -> None:
         if not self._running:
             raise SimulationError(f"{self.source.name}: the simulation is not running (call reset first)")
@@ -272,9 +298,9 @@ class CoSim:
         with open(self.log_file, "a", encoding="utf-8") as f:
             f.write(f"scorp_sumo: {text}\n")
 
-    def _sumo(self, what: str):
+    def _sumo(self, what: str, fds: tuple[int, ...] = (2,)):
         """Context: SUMO's output into the episode log; a libsumo error out as a one-line SimulationError."""
-        return _SumoCall(self, what)
+        return _SumoCall(self, what, fds)
 
     # --- reading the state ----------------------------------------------------------------------
 
@@ -301,47 +327,74 @@ class CoSim:
             self._sizes[key] = (libsumo.person.getLength(pid), libsumo.person.getWidth(pid), _PEDESTRIAN)
         return self._sizes[key]
 
-    def _state(self) -> _State:
-        """One getter pass over the whole simulation (see `_State`)."""
+    def _read(self) -> _Raw:
+        """One getter pass over the whole simulation, kept cheap: this runs every step of every branch."""
         veh, per = libsumo.vehicle, libsumo.person
         present = veh.getIDList()
-        here = set(present)
-        skip = self._cav_set | self._replay.in_sumo
+        skip = self._cav_set | self._replay.in_sumo if self._replay.in_sumo else self._cav_set
         others = [v for v in present if v not in skip]
         persons = [p for p in per.getIDList() if not per.getVehicle(p)]  # riders are inside their vehicle
-        live = [v in here and v not in self._lost for v in self.cav_ids]
-        pos, ang, spd, size = veh.getPosition, veh.getAngle, veh.getSpeed, self._size
-        rows = [(*pos(v), ang(v), spd(v), *size(v)) if ok else (0.0, 0.0, 0.0, 0.0, *self._sizes[v])
-                for v, ok in zip(self.cav_ids, live, strict=True)]
-        rows += [(*pos(v), ang(v), spd(v), *size(v)) for v in others]
-        rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p), *self._person_size(p)) for p in persons]
-        raw = np.array(rows, np.float64).reshape(-1, 7)
-        raw[:, 0], raw[:, 1], raw[:, 2] = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
-        n_cav = len(self.cav_ids)
-        commanded = ~np.isnan(self._cav_speed)
-        raw[:n_cav, 3] = np.where(commanded, self._cav_speed, raw[:n_cav, 3])  # SUMO's is stale off the network
-        raw[:n_cav][~np.array(live, bool), :4] = 0.0
-        replay_ids, replay = self._replay.rows(self.step_index)
-        ids = [*self.cav_ids, *others, *(PERSON_PREFIX + p for p in persons), *replay_ids]
-        valid = np.concatenate([live, np.ones(len(ids) - n_cav, bool)]).astype(bool)
-        source = np.repeat(np.array([0, 1, 2], np.int8), [n_cav, len(others) + len(persons), len(replay_ids)])
-        return _State(ids, np.concatenate([raw, replay]), valid, source)
+        pos, ang, spd, sizes = veh.getPosition, veh.getAngle, veh.getSpeed, self._sizes
+        size, person_size = self._size, self._person_size
+        if self._lost or len(others) + len(self._replay.in_sumo) != len(present) - len(self.cav_ids):
+            here = set(present)
+            live = [v in here and v not in self._lost for v in self.cav_ids]
+        else:  # every CAV is there
+            live = [True] * len(self.cav_ids)
+        rows = [(*pos(v), ang(v), spd(v), *sizes[v]) for v, ok in zip(self.cav_ids, live, strict=True) if ok]
+        rows += [(*pos(v), ang(v), spd(v), *(sizes.get(v) or size(v))) for v in others]
+        rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p),
+                  *(sizes.get(PERSON_PREFIX + p) or person_size(p))) for p in persons]
+        return _Raw([*self.cav_ids, *others, *(PERSON_PREFIX + p for p in persons)], rows, live,
+                    self._cav_speed.copy(), len(others), self.step_index)
+
+    def _run(self, raws: list[_Raw]) -> _Run:
+        """Raw reads → one `_Run`, converted in one vectorised pass over all of them."""
+        a, h = len(self.cav_ids), len(raws)
+        # Step after step: the live CAVs, then everyone else from SUMO; front x, y, SUMO angle → box centre, heading.
+        rows = np.fromiter(itertools.chain.from_iterable(row for read in raws for row in read.rows),
+                           np.float64).reshape(-1, 7)
+        rows[:, 0], rows[:, 1], rows[:, 2] = from_sumo(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 4])
+        live = np.array([read.live for read in raws], bool).reshape(h, a)
+        cav = np.zeros((h, a, 4))
+        column: dict[str, int] = {}
+        parts, agents, counts, sources = [], [], [], []
+        start = 0
+        for k, read in enumerate(raws):
+            n_live, n = int(live[k].sum()), len(read.rows)
+            cav[k, live[k] if n_live < a else slice(None)] = rows[start:start + n_live, :4]
+            replay_ids, replay = self._replay.rows(read.step)
+            parts += [rows[start + n_live:start + n], replay]
+            agents += [column.setdefault(v, len(column)) for v in itertools.chain(
+                itertools.islice(read.ids, a, None), replay_ids)]
+            counts.append(n - n_live + len(replay_ids))
+            sources += [(1, n - n_live), (2, len(replay_ids))]
+            start += n
+        commanded = np.array([read.cav_speed for read in raws]).reshape(h, a)
+        cav[..., 3] = np.where(live & ~np.isnan(commanded), commanded, cav[..., 3])  # SUMO's is stale off the road
+        source = np.repeat(np.array([s for s, _ in sources], np.int8), [n for _, n in sources])
+        return _Run(cav, live, list(column), np.array(agents, np.int64), np.concatenate(parts), source,
+                    np.array(counts, np.int64))
+
+    def _now(self) -> _Run:
+        with self._sumo("SUMO error while reading the state"):
+            return self._run([self._read()])
 
     def snapshot(self) -> Snapshot:
         """Every agent in the area: CAVs, SUMO's vehicles and persons near them, and the log's replayed agents."""
         with self._sumo("SUMO error while reading the state"):
-            state = self._state()
+            run = self._run([self._read()])
             tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
-        rows, valid, source, ids = state.rows, state.valid, state.source, state.ids
         n_cav = len(self.cav_ids)
         # Keep the CAVs and whoever is within the area radius of a valid CAV.
-        cav_xy = rows[:n_cav, :2][valid[:n_cav]]
-        d = rows[n_cav:, None, :2] - cav_xy[None]  # (N - A, A_valid, 2)
-        near = ((d ** 2).sum(axis=-1) <= self.config.area_radius_m ** 2).any(axis=1)
-        if not near.all():
-            keep = np.concatenate([np.arange(n_cav), n_cav + np.flatnonzero(near)])
-            ids = [ids[i] for i in keep.tolist()]
-            rows, valid, source = rows[keep], valid[keep], source[keep]
+        cav_xy = run.cav[0, run.cav_valid[0], :2]
+        d = run.rows[:, None, :2] - cav_xy[None]  # (N - A, A_valid, 2)
+        near = np.flatnonzero(((d ** 2).sum(axis=-1) <= self.config.area_radius_m ** 2).any(axis=1))
+        rows = np.empty((n_cav + len(near), 7))
+        rows[:n_cav, :4], rows[:n_cav, 4:], rows[n_cav:] = run.cav[0], self._cav_size3(), run.rows[near]
+        ids = [*self.cav_ids, *(run.names[i] for i in run.agent[near].tolist())]
+        valid = np.concatenate([run.cav_valid[0], np.ones(len(near), bool)])
+        source = np.concatenate([np.zeros(n_cav, np.int8), run.source[near]])
         agents = AgentArrays(
             x=rows[:, 0], y=rows[:, 1], heading=rows[:, 2], speed=rows[:, 3], length=rows[:, 4], width=rows[:, 5],
             kind=rows[:, 6].astype(np.int64), controlled=np.arange(len(ids)) < n_cav, valid=valid)
@@ -400,10 +453,12 @@ class CoSim:
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
-        with self._sumo("SUMO error while reading the state"):
-            state = self._state()
-        n = len(self.cav_ids)
-        return state.rows[:n, :4].copy(), state.valid[:n].copy()
+        run = self._now()
+        return run.cav[0], run.cav_valid[0]
+
+    def _cav_size3(self) -> np.ndarray:
+        """(A, 3) length, width, kind of the CAVs."""
+        return np.array([self._sizes[v] for v in self.cav_ids], np.float64).reshape(-1, 3)
 
     # --- stepping -------------------------------------------------------------------------------
 
@@ -433,36 +488,44 @@ class CoSim:
         if arrived:
             self._replay.arrived(arrived)
             for vid in self._cav_set.intersection(arrived) - set(self._lost):
-                self._lost[vid] = f"arrived at the end of its route at t={self.time:.1f} s"
+                self._lose(vid, f"arrived at the end of its route at t={self.time:.1f} s")
         if fronts is not None:
             self._drop_cavs_off_the_network(fronts)
+
+    def _lose(self, vid: str, reason: str) -> None:
+        a = self.cav_ids.index(vid)
+        self._lost[vid], self._gone[a], self._cav_speed[a] = reason, True, np.nan
 
     def _place_cavs(self, states: np.ndarray) -> np.ndarray:
         """moveToXY for every CAV still in; (A, 2) the front-bumper positions asked for."""
         fx, fy, angle = to_sumo(states[:, 0], states[:, 1], states[:, 2], self._cav_length)
-        for a, (vid, x, y, h) in enumerate(zip(self.cav_ids, fx.tolist(), fy.tolist(), angle.tolist(), strict=True)):
-            if vid in self._lost:
-                continue
-            self._cav_speed[a] = states[a, 3]
-            libsumo.vehicle.moveToXY(vid, "", -1, x, y, h, _KEEP_ROUTE, self.config.match_threshold_m)
+        self._cav_speed = np.where(self._gone, np.nan, states[:, 3])
+        move, threshold = libsumo.vehicle.moveToXY, self.config.match_threshold_m
+        for vid, x, y, h, gone in zip(self.cav_ids, fx.tolist(), fy.tolist(), angle.tolist(), self._gone.tolist(),
+                                      strict=True):
+            if not gone:
+                move(vid, "", -1, x, y, h, _KEEP_ROUTE, threshold)
         return np.stack([fx, fy], axis=-1)
 
     def _drop_cavs_off_the_network(self, fronts: np.ndarray) -> None:
-        """A CAV SUMO placed off the network (lane "") and farther than the match threshold from every lane has
-        left: removed from SUMO and reported lost, never kept as a vehicle nobody sees."""
+        """A CAV planned farther than the match threshold from every lane has left the network: removed from SUMO
+        and reported lost, never kept as a vehicle nobody sees. Distances are looked up only when a CAV has moved
+        farther from where they were last looked up than its slack (threshold - distance then): no lane can be
+        farther than that from it by then."""
+        moved = np.hypot(fronts[:, 0] - self._anchor[:, 0], fronts[:, 1] - self._anchor[:, 1])
+        check = np.flatnonzero((moved > self._slack) & ~self._gone)
+        if not check.size:
+            return
         threshold = self.config.match_threshold_m
-        for a, vid in enumerate(self.cav_ids):
-            if vid in self._lost or libsumo.vehicle.getLaneID(vid) != "":
+        (which, _), gap = self._lane_lines.query_nearest(shapely.points(fronts[check]), return_distance=True,
+                                                         all_matches=False)
+        for a, d in zip(check[which].tolist(), gap.tolist(), strict=True):
+            if d <= threshold:  # on the road or beside it: followed exactly (the off-road penalty is for this)
+                self._anchor[a], self._slack[a] = fronts[a], threshold - d
                 continue
-            x, y = fronts[a]
-            if self.net.getNeighboringLanes(x, y, threshold):
-                continue  # off the road but near it: followed exactly, the off-road penalty is for this
-            gap = min((d for _, d in self.net.getNeighboringLanes(x, y, 10 * threshold)), default=math.inf)
-            far = f"{gap:.0f} m" if math.isfinite(gap) else f"more than {10 * threshold:g} m"
-            libsumo.vehicle.remove(vid)
-            self._lost[vid] = (f"left the network at t={self.time:.1f} s: planned {far} from the nearest lane "
-                               f"(match threshold {threshold:g} m)")
-            self._cav_speed[a] = np.nan
+            libsumo.vehicle.remove(self.cav_ids[a])
+            self._lose(self.cav_ids[a], f"left the network at t={self.time:.1f} s: planned {d:.0f} m from the "
+                                        f"nearest lane (match threshold {threshold:g} m)")
 
     def execute(self, cav_states: np.ndarray) -> list[Snapshot]:
         """Follow planned CAV states (A, T, 4) for T steps; the snapshot after each step."""
@@ -474,6 +537,10 @@ class CoSim:
 
     def plan_from_controls(self, controls: np.ndarray) -> np.ndarray:
         """CAV controls (A, T, 2) (acceleration, yaw rate) → planned states (A, T, 4) via the dynamics."""
+        import torch  # here only: a process that only simulates never loads torch (and forks faster)
+
+        from scorp_sumo.dynamics import rollout
+
         state, _ = self.cav_states()
         with torch.no_grad():
             states = rollout(torch.from_numpy(state), torch.from_numpy(np.asarray(controls, np.float64)),
@@ -497,35 +564,35 @@ class CoSim:
 
     # --- branching ------------------------------------------------------------------------------
 
-    def branch(self, candidates: np.ndarray) -> BranchResult:
+    def branch(self, candidates: np.ndarray, workers: int | None = None) -> BranchResult:
         """Run each of G candidate CAV plans (G, A, H, 4) for H steps from here, the background reacting to each.
 
-        Each candidate runs in its own exact copy of the simulation (a forked child; ``branch_workers`` at a
-        time), so twin candidates give identical rollouts, a second call gives the same result to the bit,
-        and this simulation goes on exactly as if no branch had run.
+        Each candidate runs in its own exact copy of the simulation (a forked child; ``workers`` at a time,
+        default ``branch_workers``), so twin candidates give identical rollouts, a second call gives the same
+        result to the bit, and this simulation goes on exactly as if no branch had run.
         """
         candidates = np.asarray(candidates, np.float64)
         if candidates.ndim != 4 or candidates.shape[1] != len(self.cav_ids) or candidates.shape[3] != 4:
             raise ValueError(f"branch: candidates must be (G, A={len(self.cav_ids)}, H, 4), got {candidates.shape}")
         self._require_running()
-        with self._sumo("SUMO error while reading the state"):
-            start = self._state()
-        workers = self.config.branch_workers or available_cpus()
+        start = self._now()
+        workers = workers or self.config.branch_workers or available_cpus()
         try:
             runs = fork_map(lambda g: self._rollout(candidates[g]), len(candidates), workers)
         except ForkError as err:
-            raise SimulationError(f"{self.source.name}: branch candidate {err}") from None
-        return _branch_result(start, runs, self._cav_length, self._sizes, self.cav_ids)
+            raise self._forked_error(err, f"branch candidate {err.item}") from None
+        return _branch_result(start, runs, self._cav_size3()[:, :2])
 
-    def _rollout(self, plan: np.ndarray) -> tuple[list[_State], list[tuple], dict[str, str]]:
-        """In a forked child: follow one plan (A, H, 4); the state after each step."""
-        states, collisions = [], []
-        for h in range(plan.shape[1]):
-            self.step(plan[:, h])
-            with self._sumo("SUMO error while reading the state"):
-                states.append(self._state())
-            collisions.append(self._collisions)
-        return states, collisions, self._lost
+    def _rollout(self, plan: np.ndarray) -> tuple[_Run, list[tuple], dict[str, str]]:
+        """In a forked child: follow one plan (A, H, 4); the states after each step."""
+        self._log.detach()  # this child writes to /dev/null anyway
+        raws, collisions = [], []
+        with self._sumo("SUMO error"):
+            for h in range(plan.shape[1]):
+                self._advance(plan[:, h])
+                raws.append(self._read())
+                collisions.append(self._collisions)
+        return self._run(raws), collisions, self._lost
 
     # --- references for ADE ---------------------------------------------------------------------
 
@@ -564,7 +631,7 @@ class CoSim:
         try:
             poses, valid, failure = fork_map(continuation, 1)[0]
         except ForkError as err:
-            raise SimulationError(f"{self.source.name}: SUMO's reference continuation: {err}") from None
+            raise self._forked_error(err, "SUMO's reference continuation") from None
         if failure:
             self._log_line(f"SUMO's reference continuation (the ADE reference) stopped early: {failure}")
         return poses, valid
@@ -573,12 +640,12 @@ class CoSim:
 class _SumoCall:
     """See `CoSim._sumo`."""
 
-    def __init__(self, sim: CoSim, what: str) -> None:
-        self.sim, self.what = sim, what
+    def __init__(self, sim: CoSim, what: str, fds: tuple[int, ...]) -> None:
+        self.sim, self.what, self.fds = sim, what, fds
 
     def __enter__(self) -> None:
         self._offset = self.sim._log.size()
-        self._capture = self.sim._log.capture()
+        self._capture = self.sim._log.capture(self.fds)
         self._capture.__enter__()
 
     def __exit__(self, kind, err, tb) -> bool:
@@ -597,32 +664,28 @@ class _SumoCall:
         raise SimulationError(f"{sim.source.name}: {self.what}{where}: {message}") from None
 
 
-def _branch_result(start: _State, runs: list[tuple[list[_State], list[tuple], dict[str, str]]],
-                   cav_length: np.ndarray, sizes: dict[str, tuple[float, float, int]],
-                   cav_ids: tuple[str, ...]) -> BranchResult:
-    """The start state and each candidate's states → one BranchResult with a fixed row per agent."""
-    a_count, g_count, horizon = len(cav_ids), len(runs), len(runs[0][0])
-    steps = horizon + 1
+def _branch_result(start: _Run, runs: list[tuple[_Run, list[tuple], dict[str, str]]], cav_size: np.ndarray
+                   ) -> BranchResult:
+    """The start state and each candidate's run → one BranchResult with a fixed row per agent."""
     column: dict[str, int] = {}
-    kinds, sources = [], []
-    for state in [start, *(s for states, _, _ in runs for s in states)]:
-        for i in range(a_count, len(state.ids)):
-            if state.ids[i] not in column:
-                column[state.ids[i]] = len(column)
-                kinds.append(state.rows[i, 6])
-                sources.append(state.source[i])
+    for run in (start, *(r for r, _, _ in runs)):
+        for vid in run.names:
+            column.setdefault(vid, len(column))
+    g_count, (horizon, a_count) = len(runs), runs[0][0].cav_valid.shape
     b_count = len(column)
-    cav = np.zeros((g_count, a_count, steps, 4))
-    cav_valid = np.zeros((g_count, a_count, steps), bool)
-    others = np.zeros((g_count, b_count, steps, 5))
-    others_valid = np.zeros((g_count, b_count, steps), bool)
-    for g, (states, _, _) in enumerate(runs):
-        for h, state in enumerate([start, *states]):
-            cav[g, :, h], cav_valid[g, :, h] = state.rows[:a_count, :4], state.valid[:a_count]
-            cols = np.fromiter((column[v] for v in state.ids[a_count:]), np.int64, len(state.ids) - a_count)
-            others[g, cols, h] = state.rows[a_count:, [0, 1, 2, 4, 5]]
-            others_valid[g, cols, h] = state.valid[a_count:]
-    cav_size = np.stack([cav_length, [sizes[v][1] for v in cav_ids]], axis=-1).reshape(a_count, 2)
-    return BranchResult(cav, cav_valid, cav_size, tuple(column), np.array(kinds, np.int64),
-                        np.array(sources, np.int8), others, others_valid, tuple(lost for _, _, lost in runs),
-                        tuple(tuple(collisions) for _, collisions, _ in runs))
+    others = np.zeros((g_count, b_count, horizon + 1, 5))
+    others_valid = np.zeros((g_count, b_count, horizon + 1), bool)
+    kinds, sources = np.zeros(b_count, np.int64), np.zeros(b_count, np.int8)
+    cav = np.zeros((g_count, a_count, horizon + 1, 4))
+    cav_valid = np.zeros((g_count, a_count, horizon + 1), bool)
+    for g, (run, _, _) in enumerate(runs):
+        for step0, part in ((0, start), (1, run)):
+            cols = np.array([column[v] for v in part.names], np.int64)[part.agent]
+            steps = step0 + np.repeat(np.arange(len(part.counts)), part.counts)
+            others[g, cols, steps] = part.rows[:, [0, 1, 2, 4, 5]]
+            others_valid[g, cols, steps] = True
+            kinds[cols], sources[cols] = part.rows[:, 6], part.source
+        cav[g, :, 0], cav_valid[g, :, 0] = start.cav[0], start.cav_valid[0]
+        cav[g, :, 1:], cav_valid[g, :, 1:] = run.cav.swapaxes(0, 1), run.cav_valid.T
+    return BranchResult(cav, cav_valid, cav_size, tuple(column), kinds, sources, others, others_valid,
+                        tuple(lost for _, _, lost in runs), tuple(tuple(collisions) for _, collisions, _ in runs))

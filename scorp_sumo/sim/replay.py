@@ -13,7 +13,7 @@ import libsumo
 import numpy as np
 
 from scorp_sumo.bundle import Bundle
-from scorp_sumo.scene import AGENT_TYPES
+from scorp_sumo.scene_arrays import AGENT_TYPES
 from scorp_sumo.sim.poses import to_sumo
 
 _WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")

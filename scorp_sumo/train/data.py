@@ -23,7 +23,8 @@ from converters.bundle_format import DISPOSITIONS, MANIFEST
 from scorp_sumo.bundle import Bundle, load_bundle
 from scorp_sumo.planner.presets import PlannerConfig
 from scorp_sumo.roadmap import RoadMap
-from scorp_sumo.scene import AGENT_TYPES, AgentArrays, SceneConfig, SceneContext, build_context
+from scorp_sumo.scene import SceneConfig, SceneContext, build_context
+from scorp_sumo.scene_arrays import AGENT_TYPES, AgentArrays
 
 _WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")
 _VEHICLE = 1

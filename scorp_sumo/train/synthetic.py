@@ -13,7 +13,8 @@ import numpy as np
 import torch
 
 from scorp_sumo.planner.presets import PlannerConfig
-from scorp_sumo.scene import MAP_TYPES, TL_STATES, SceneContext
+from scorp_sumo.scene import SceneContext
+from scorp_sumo.scene_arrays import MAP_TYPES, TL_STATES
 
 LANE_WIDTH = 3.5
 ROAD_LENGTH = 320.0  # enough for 15 m/s over 8 s from 110 m in
