@@ -32,7 +32,7 @@ import libsumo
 import numpy as np
 
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
-from scorp_sumo.sim.poses import heading_to_sumo_angle
+from scorp_sumo.sim.poses import heading_to_sumo_angle, to_sumo
 from scorp_sumo.sim.workers import Job, WorkerPool
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -47,12 +47,17 @@ def constant_velocity(state: np.ndarray, steps: int, dt: float = 0.1) -> np.ndar
     return np.stack([x, y, np.repeat(state[:, None, 2], steps, 1), np.repeat(state[:, None, 3], steps, 1)], -1)
 
 
-def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], signals: dict[str, str]
+def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], log: tuple[dict, list]
               ) -> list[tuple]:
-    """What a hand-written libsumo loop does per step: move the CAVs, set the logged signals, step, read
-    every vehicle and every person on foot."""
+    """What a hand-written libsumo loop does per step: set the logged signals, move the log's replayed agents
+    and the CAVs, step, read every vehicle and every person on foot."""
+    signals, replayed = log
     for tls, state in signals.items():
         libsumo.trafficlight.setRedYellowGreenState(tls, state)
+    present = set(libsumo.vehicle.getIDList()) if replayed else set()
+    for vid, x, y, angle in replayed:
+        if vid in present:
+            libsumo.vehicle.moveToXY(vid, "", -1, x, y, angle, 2, 2.0)
     for a, vid in enumerate(cavs):
         x, y, h, _ = poses[a]
         libsumo.vehicle.moveToXY(vid, "", -1, x + 0.5 * lengths[a] * math.cos(h),
@@ -65,12 +70,19 @@ def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], si
               for p in person.getIDList() if not person.getVehicle(p))]
 
 
-def logged_signals(sim: CoSim) -> dict[str, str]:
-    """The traffic-light states a bundle's log sets now (none for plain SUMO scenarios)."""
-    bundle = sim.source.bundle
-    if bundle is None or sim.step_index >= bundle.num_steps:
-        return {}
-    return {t: str(bundle.signals.tls_states[sim.step_index, j]) for j, t in enumerate(bundle.signals.tls_ids)}
+def logged(sim: CoSim) -> tuple[dict[str, str], list[tuple]]:
+    """What a bundle's log sets now (nothing for plain SUMO scenarios): the traffic-light states, and the front
+    pose (x, y, SUMO angle) of each replayed agent (pedestrians, cyclists, parked and unroutable vehicles)."""
+    bundle, k = sim.source.bundle, sim.step_index
+    if bundle is None or k + 1 >= bundle.num_steps:
+        return {}, []
+    t = bundle.tracks
+    index = np.concatenate([t.where("replay"), t.where("parked")])
+    index = index[t.valid[index, k + 1]]
+    fx, fy, angle = to_sumo(t.x[index, k + 1], t.y[index, k + 1], t.heading[index, k + 1], t.length[index, k + 1])
+    signals = {tls: str(bundle.signals.tls_states[k, j]) for j, tls in enumerate(bundle.signals.tls_ids)}
+    return signals, [(f"log{int(t.ids[i])}", *p) for i, *p in zip(index, fx.tolist(), fy.tolist(), angle.tolist(),
+                                                                   strict=True)]
 
 
 def bench_stepping(sim: CoSim, steps: int, rounds: int = 5) -> tuple[float, float]:
@@ -91,7 +103,7 @@ def bench_stepping(sim: CoSim, steps: int, rounds: int = 5) -> tuple[float, floa
         with quiet():
             t0 = time.perf_counter()
             for t in range(steps):
-                bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
+                bare_step(cavs, plan[:, t], lengths, logged(sim))
             bare.append((time.perf_counter() - t0) / steps)
     return min(ours), min(bare)
 
@@ -133,7 +145,7 @@ def bare_branches(sim: CoSim, candidates: np.ndarray, state_file: str) -> list[n
         for vid in cavs:
             libsumo.vehicle.setSpeedMode(vid, 0)
             libsumo.vehicle.setLaneChangeMode(vid, 0)
-        rows = [bare_step(cavs, plan[:, t], lengths, logged_signals(sim)) for t in range(horizon)]
+        rows = [bare_step(cavs, plan[:, t], lengths, logged(sim)) for t in range(horizon)]
         out.append(rows)
     libsumo.simulation.loadState(state_file)
     return out
@@ -173,7 +185,7 @@ def bench_branch(sim: CoSim, g: int, horizon: int, rounds: int = 5) -> dict[str,
             t0 = time.perf_counter()
             for plan in candidates:
                 for t in range(horizon):
-                    bare_step(cavs, plan[:, t], lengths, logged_signals(sim))
+                    bare_step(cavs, plan[:, t], lengths, logged(sim))
             floor = time.perf_counter() - t0
     sim.reset()
     return {"ours": min(ours), "bare": min(bare), "spread": min(spread), "floor": floor,

@@ -15,7 +15,9 @@ simulation is never touched by it.
 
 from __future__ import annotations
 
+import contextlib
 import itertools
+import math
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -159,8 +161,19 @@ class _Raw:
     rows: list[tuple[float, ...]]
     live: list[bool]
     cav_speed: np.ndarray
-    n_vehicles: int
     step: int
+
+
+@dataclass(frozen=True)
+class _State:
+    """Everyone in the simulation at one step, box centres: ids (N,), rows (N, 7) x, y, heading, speed, length,
+    width, kind, valid (N,), source (N,) int8. The A CAV rows come first, then SUMO's vehicles and persons, then
+    the replayed agents."""
+
+    ids: list[str]
+    rows: np.ndarray
+    valid: np.ndarray
+    source: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -260,7 +273,7 @@ class CoSim:
         self._cav_ids, self._cav_set = tuple(ids), set(ids)
         self._cav_speed = np.full(len(ids), np.nan)
         self._gone = np.zeros(len(ids), bool)  # lost CAVs, as a mask
-        self._anchor, self._slack = np.zeros((len(ids), 2)), np.full(len(ids), -1.0)  # see _drop_cavs_off_the_network
+        self._anchor = [(0.0, 0.0, -1.0)] * len(ids)  # x, y, slack: see _drop_cavs_off_the_network
 
     @property
     def lost_cavs(self) -> dict[str, str]:
@@ -274,7 +287,7 @@ class CoSim:
     def close(self) -> None:
         if self._running:
             self._running = False
-            with self._log.capture((1, 2)):
+            with self._log.capture((1, 2)), contextlib.suppress(*_SUMO_ERRORS):  # a broken SUMO is closed all the same
                 libsumo.close()
         self._log.close()
 
@@ -346,55 +359,63 @@ class CoSim:
         rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p),
                   *(sizes.get(PERSON_PREFIX + p) or person_size(p))) for p in persons]
         return _Raw([*self.cav_ids, *others, *(PERSON_PREFIX + p for p in persons)], rows, live,
-                    self._cav_speed.copy(), len(others), self.step_index)
+                    self._cav_speed.copy(), self.step_index)
 
-    def _run(self, raws: list[_Raw]) -> _Run:
-        """Raw reads → one `_Run`, converted in one vectorised pass over all of them."""
-        a, h = len(self.cav_ids), len(raws)
-        # Step after step: the live CAVs, then everyone else from SUMO; front x, y, SUMO angle → box centre, heading.
-        rows = np.fromiter(itertools.chain.from_iterable(row for read in raws for row in read.rows),
-                           np.float64).reshape(-1, 7)
-        rows[:, 0], rows[:, 1], rows[:, 2] = from_sumo(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 4])
-        live = np.array([read.live for read in raws], bool).reshape(h, a)
-        cav = np.zeros((h, a, 4))
+    def _state(self, read: _Raw) -> _State:
+        """A raw read → its `_State`: front x, y and SUMO angle → box centre and heading, the lost CAVs' rows
+        zeroed, the commanded CAV speeds, the replayed agents appended."""
+        a = len(self.cav_ids)
+        raw = np.fromiter(itertools.chain.from_iterable(read.rows), np.float64).reshape(-1, 7)
+        raw[:, 0], raw[:, 1], raw[:, 2] = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
+        replay_ids, replay = self._replay.rows(read.step)
+        n_live, n_sumo = sum(read.live), len(read.rows) - sum(read.live)
+        rows = np.empty((a + n_sumo + len(replay_ids), 7))
+        if n_live == a:
+            rows[:a + n_sumo] = raw
+            valid = np.ones(len(rows), bool)
+        else:
+            live = np.array(read.live, bool)
+            rows[:a] = 0.0
+            rows[:a][live] = raw[:n_live]
+            rows[:a, 4:] = [self._sizes[v] for v in self.cav_ids]
+            rows[a:a + n_sumo] = raw[n_live:]
+            valid = np.concatenate([live, np.ones(n_sumo + len(replay_ids), bool)])
+        rows[a + n_sumo:] = replay
+        commanded = ~np.isnan(read.cav_speed)
+        rows[:a, 3][commanded] = read.cav_speed[commanded]  # SUMO's speed is stale off the network
+        source = np.ones(len(rows), np.int8)
+        source[:a], source[a + n_sumo:] = 0, 2
+        return _State(read.ids + replay_ids, rows, valid, source)
+
+    def _run(self, states: list[_State]) -> _Run:
+        """Consecutive states → one compact `_Run` (cheap to send from a forked child)."""
+        a = len(self.cav_ids)
         column: dict[str, int] = {}
-        parts, agents, counts, sources = [], [], [], []
-        start = 0
-        for k, read in enumerate(raws):
-            n_live, n = int(live[k].sum()), len(read.rows)
-            cav[k, live[k] if n_live < a else slice(None)] = rows[start:start + n_live, :4]
-            replay_ids, replay = self._replay.rows(read.step)
-            parts += [rows[start + n_live:start + n], replay]
-            agents += [column.setdefault(v, len(column)) for v in itertools.chain(
-                itertools.islice(read.ids, a, None), replay_ids)]
-            counts.append(n - n_live + len(replay_ids))
-            sources += [(1, n - n_live), (2, len(replay_ids))]
-            start += n
-        commanded = np.array([read.cav_speed for read in raws]).reshape(h, a)
-        cav[..., 3] = np.where(live & ~np.isnan(commanded), commanded, cav[..., 3])  # SUMO's is stale off the road
-        source = np.repeat(np.array([s for s, _ in sources], np.int8), [n for _, n in sources])
-        return _Run(cav, live, list(column), np.array(agents, np.int64), np.concatenate(parts), source,
-                    np.array(counts, np.int64))
+        agent = [column.setdefault(v, len(column)) for state in states for v in itertools.islice(state.ids, a, None)]
+        return _Run(np.stack([state.rows[:a, :4] for state in states]), np.stack([state.valid[:a] for state in states]),
+                    list(column), np.array(agent, np.int64), np.concatenate([state.rows[a:] for state in states]),
+                    np.concatenate([state.source[a:] for state in states]),
+                    np.array([len(state.ids) - a for state in states], np.int64))
 
-    def _now(self) -> _Run:
+    def _now(self) -> _State:
         with self._sumo("SUMO error while reading the state"):
-            return self._run([self._read()])
+            return self._state(self._read())
 
     def snapshot(self) -> Snapshot:
         """Every agent in the area: CAVs, SUMO's vehicles and persons near them, and the log's replayed agents."""
         with self._sumo("SUMO error while reading the state"):
-            run = self._run([self._read()])
+            state = self._state(self._read())
             tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
+        rows, valid, source, ids = state.rows, state.valid, state.source, state.ids
         n_cav = len(self.cav_ids)
         # Keep the CAVs and whoever is within the area radius of a valid CAV.
-        cav_xy = run.cav[0, run.cav_valid[0], :2]
-        d = run.rows[:, None, :2] - cav_xy[None]  # (N - A, A_valid, 2)
-        near = np.flatnonzero(((d ** 2).sum(axis=-1) <= self.config.area_radius_m ** 2).any(axis=1))
-        rows = np.empty((n_cav + len(near), 7))
-        rows[:n_cav, :4], rows[:n_cav, 4:], rows[n_cav:] = run.cav[0], self._cav_size3(), run.rows[near]
-        ids = [*self.cav_ids, *(run.names[i] for i in run.agent[near].tolist())]
-        valid = np.concatenate([run.cav_valid[0], np.ones(len(near), bool)])
-        source = np.concatenate([np.zeros(n_cav, np.int8), run.source[near]])
+        cav_xy = rows[:n_cav, :2][valid[:n_cav]]
+        d = rows[n_cav:, None, :2] - cav_xy[None]  # (N - A, A_valid, 2)
+        near = ((d ** 2).sum(axis=-1) <= self.config.area_radius_m ** 2).any(axis=1)
+        if not near.all():
+            keep = np.concatenate([np.arange(n_cav), n_cav + np.flatnonzero(near)])
+            ids = [ids[i] for i in keep.tolist()]
+            rows, valid, source = rows[keep], valid[keep], source[keep]
         agents = AgentArrays(
             x=rows[:, 0], y=rows[:, 1], heading=rows[:, 2], speed=rows[:, 3], length=rows[:, 4], width=rows[:, 5],
             kind=rows[:, 6].astype(np.int64), controlled=np.arange(len(ids)) < n_cav, valid=valid)
@@ -453,12 +474,13 @@ class CoSim:
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
-        run = self._now()
-        return run.cav[0], run.cav_valid[0]
+        state = self._now()
+        n = len(self.cav_ids)
+        return state.rows[:n, :4], state.valid[:n]
 
-    def _cav_size3(self) -> np.ndarray:
-        """(A, 3) length, width, kind of the CAVs."""
-        return np.array([self._sizes[v] for v in self.cav_ids], np.float64).reshape(-1, 3)
+    def _cav_size(self) -> np.ndarray:
+        """(A, 2) length, width of the CAVs."""
+        return np.array([self._sizes[v][:2] for v in self.cav_ids], np.float64).reshape(-1, 2)
 
     # --- stepping -------------------------------------------------------------------------------
 
@@ -496,32 +518,34 @@ class CoSim:
         a = self.cav_ids.index(vid)
         self._lost[vid], self._gone[a], self._cav_speed[a] = reason, True, np.nan
 
-    def _place_cavs(self, states: np.ndarray) -> np.ndarray:
-        """moveToXY for every CAV still in; (A, 2) the front-bumper positions asked for."""
+    def _place_cavs(self, states: np.ndarray) -> list[tuple[float, float]]:
+        """moveToXY for every CAV still in; the front-bumper positions asked for."""
         fx, fy, angle = to_sumo(states[:, 0], states[:, 1], states[:, 2], self._cav_length)
         self._cav_speed = np.where(self._gone, np.nan, states[:, 3])
         move, threshold = libsumo.vehicle.moveToXY, self.config.match_threshold_m
-        for vid, x, y, h, gone in zip(self.cav_ids, fx.tolist(), fy.tolist(), angle.tolist(), self._gone.tolist(),
-                                      strict=True):
+        fronts = list(zip(fx.tolist(), fy.tolist(), strict=True))
+        for vid, (x, y), h, gone in zip(self.cav_ids, fronts, angle.tolist(), self._gone.tolist(), strict=True):
             if not gone:
                 move(vid, "", -1, x, y, h, _KEEP_ROUTE, threshold)
-        return np.stack([fx, fy], axis=-1)
+        return fronts
 
-    def _drop_cavs_off_the_network(self, fronts: np.ndarray) -> None:
+    def _drop_cavs_off_the_network(self, fronts: list[tuple[float, float]]) -> None:
         """A CAV planned farther than the match threshold from every lane has left the network: removed from SUMO
-        and reported lost, never kept as a vehicle nobody sees. Distances are looked up only when a CAV has moved
-        farther from where they were last looked up than its slack (threshold - distance then): no lane can be
-        farther than that from it by then."""
-        moved = np.hypot(fronts[:, 0] - self._anchor[:, 0], fronts[:, 1] - self._anchor[:, 1])
-        check = np.flatnonzero((moved > self._slack) & ~self._gone)
-        if not check.size:
+        and reported lost, never kept as a vehicle nobody sees. Only CAVs SUMO placed off the network (lane "")
+        are looked at, and their distance to the lanes only once they have moved farther than their slack
+        (threshold - distance) from where it was last looked up: until then a lane is surely within reach."""
+        lane_id = libsumo.vehicle.getLaneID
+        check = [a for a, (vid, (x, y), (ax, ay, slack)) in enumerate(zip(self.cav_ids, fronts, self._anchor,
+                                                                             strict=True))
+                 if vid not in self._lost and math.hypot(x - ax, y - ay) > slack and lane_id(vid) == ""]
+        if not check:
             return
         threshold = self.config.match_threshold_m
-        (which, _), gap = self._lane_lines.query_nearest(shapely.points(fronts[check]), return_distance=True,
-                                                         all_matches=False)
-        for a, d in zip(check[which].tolist(), gap.tolist(), strict=True):
+        (which, _), gap = self._lane_lines.query_nearest(shapely.points([fronts[a] for a in check]),
+                                                         return_distance=True, all_matches=False)
+        for a, d in zip([check[k] for k in which.tolist()], gap.tolist(), strict=True):
             if d <= threshold:  # on the road or beside it: followed exactly (the off-road penalty is for this)
-                self._anchor[a], self._slack[a] = fronts[a], threshold - d
+                self._anchor[a] = (*fronts[a], threshold - d)
                 continue
             libsumo.vehicle.remove(self.cav_ids[a])
             self._lose(self.cav_ids[a], f"left the network at t={self.time:.1f} s: planned {d:.0f} m from the "
@@ -575,24 +599,24 @@ class CoSim:
         if candidates.ndim != 4 or candidates.shape[1] != len(self.cav_ids) or candidates.shape[3] != 4:
             raise ValueError(f"branch: candidates must be (G, A={len(self.cav_ids)}, H, 4), got {candidates.shape}")
         self._require_running()
-        start = self._now()
+        start = self._run([self._now()])
         workers = workers or self.config.branch_workers or available_cpus()
         try:
             runs = fork_map(lambda g: self._rollout(candidates[g]), len(candidates), workers)
         except ForkError as err:
             raise self._forked_error(err, f"branch candidate {err.item}") from None
-        return _branch_result(start, runs, self._cav_size3()[:, :2])
+        return _branch_result(start, runs, self._cav_size())
 
     def _rollout(self, plan: np.ndarray) -> tuple[_Run, list[tuple], dict[str, str]]:
         """In a forked child: follow one plan (A, H, 4); the states after each step."""
         self._log.detach()  # this child writes to /dev/null anyway
-        raws, collisions = [], []
+        states, collisions = [], []
         with self._sumo("SUMO error"):
             for h in range(plan.shape[1]):
                 self._advance(plan[:, h])
-                raws.append(self._read())
+                states.append(self._state(self._read()))
                 collisions.append(self._collisions)
-        return self._run(raws), collisions, self._lost
+        return self._run(states), collisions, self._lost
 
     # --- references for ADE ---------------------------------------------------------------------
 
