@@ -196,6 +196,12 @@ def test_cav_far_off_the_network_is_lost_with_its_reason(scenario: Path) -> None
         assert not valid[0]
         result = sim.branch(constant_velocity(states, 5)[None])
         assert not result.cav_valid[0, 0].any() and result.cav_valid[0, 1].all()
+        assert result.lost == ({},)  # lost before the branch, not during it
+        away = constant_velocity(states, 10)
+        away[1, :, :2] = np.linspace(states[1, :2], (x1 + 300.0, y1 + 300.0), 11)[1:]
+        result = sim.branch(np.stack([away, constant_velocity(states, 10)]))
+        assert set(result.lost[0]) == {near_id} and "left the network" in result.lost[0][near_id]
+        assert result.lost[1] == {} and near_id not in sim.lost_cavs  # only in that candidate's copy
         sim.execute(constant_velocity(states, 5))
         assert not sim.snapshot().agents.valid[0]
 

@@ -210,3 +210,21 @@ def test_sumo_collision_list_and_warnings_reach_the_caller() -> None:
         involved = {frozenset((c[0], c[1])) for c in after.sumo_collisions}
         assert frozenset((sim.cav_ids[a], lead_id)) in involved
         assert "collision" in sim.log_file.read_text()
+
+
+def test_sumo_persons_and_bicycles_reach_the_scene_context() -> None:
+    from scorp_sumo.scene_arrays import AGENT_TYPES
+    from scorp_sumo.sim.env import EnvConfig, ScorpEnv
+
+    env = ScorpEnv(GRID / "grid_actuated.sumocfg", EnvConfig(sim=SimConfig(start_time=60.0, area_radius_m=1e5)))
+    try:
+        obs, info = env.reset(seed=0)
+        snap = info["snapshot"]
+        bikes = [v for v in snap.ids if not v.startswith("person:") and v in libsumo.vehicle.getIDList()
+                 and libsumo.vehicle.getVehicleClass(v) == "bicycle"]
+        assert bikes, "bicycles ride in this scenario"
+        assert (snap.agents.kind[[snap.ids.index(v) for v in bikes]] == AGENT_TYPES.index("cyclist")).all()
+        kinds = set(obs.agent_type[0, obs.agent_valid[0]].tolist())
+        assert AGENT_TYPES.index("pedestrian") in kinds
+    finally:
+        env.close()

@@ -610,13 +610,13 @@ class CoSim:
     def _rollout(self, plan: np.ndarray) -> tuple[_Run, list[tuple], dict[str, str]]:
         """In a forked child: follow one plan (A, H, 4); the states after each step."""
         self._log.detach()  # this child writes to /dev/null anyway
-        states, collisions = [], []
+        states, collisions, lost_before = [], [], set(self._lost)
         with self._sumo("SUMO error"):
             for h in range(plan.shape[1]):
                 self._advance(plan[:, h])
                 states.append(self._state(self._read()))
                 collisions.append(self._collisions)
-        return self._run(states), collisions, self._lost
+        return self._run(states), collisions, {v: why for v, why in self._lost.items() if v not in lost_before}
 
     # --- references for ADE ---------------------------------------------------------------------
 
