@@ -4,9 +4,9 @@
 
 SCENARIO is a bundle folder or a .sumocfg (default: the bundled grid_actuated scenario, with random
 flows, sigma > 0, actuated lights and persons).
-(a) closed-loop stepping: CoSim.step + snapshot against a bare loop of the same moveToXY calls,
-    simulationStep and position/angle/speed getters for every vehicle, best of 5 alternating runs
-    (target: at most 1.3x);
+(a) closed-loop stepping: CoSim.execute of 10-step chunks (a snapshot after every step) against a bare
+    loop of the same moveToXY calls, simulationStep and position/angle/speed getters for every vehicle
+    and person, best of 5 alternating runs (target: at most 1.3x);
 (b) branching G=10 candidates x 40 steps, best of 5 alternating runs. With one core (the process pinned
     to one CPU): CoSim.branch (exact: a forked copy per candidate) against bare libsumo doing the same
     steps from a saveState/loadState restore (what plain libsumo offers; not exact on such scenarios:
@@ -92,9 +92,8 @@ def bench_stepping(sim: CoSim, steps: int, rounds: int = 5) -> tuple[float, floa
         sim.reset()
         plan = constant_velocity(sim.cav_states()[0], steps)
         t0 = time.perf_counter()
-        for t in range(steps):
-            sim.step(plan[:, t])
-            sim.snapshot()
+        for t in range(0, steps, 10):  # the closed loop executes T_a = 10 steps per plan
+            sim.execute(plan[:, t:t + 10])
         ours.append((time.perf_counter() - t0) / steps)
         sim.reset()
         cavs = sim.cav_ids
@@ -162,31 +161,31 @@ def drift(a: list, b: list) -> float:
 
 
 def bench_branch(sim: CoSim, g: int, horizon: int, rounds: int = 5) -> dict[str, float]:
-    sim.reset()
-    candidates = np.repeat(constant_velocity(sim.cav_states()[0], horizon)[None], g, axis=0)
+    """Best of ``rounds``; each round starts from a fresh reset (the bare loads leave SUMO in a loaded state)."""
     state_file = str(Path(tempfile.mkdtemp()) / "bare.xml")
     ours, bare, spread = [], [], []
-    with one_core():
-        for _ in range(rounds):
+    for _ in range(rounds):
+        sim.reset()
+        candidates = np.repeat(constant_velocity(sim.cav_states()[0], horizon)[None], g, axis=0)
+        with one_core():
             t0 = time.perf_counter()
             sim.branch(candidates, workers=1)
             ours.append(time.perf_counter() - t0)
-            with quiet():
-                t0 = time.perf_counter()
-                runs = bare_branches(sim, candidates, state_file)
-                bare.append(time.perf_counter() - t0)
-    for _ in range(rounds):
         t0 = time.perf_counter()
         sim.branch(candidates, workers=2)
         spread.append(time.perf_counter() - t0)
-    with one_core():  # the floor: the same steps straight on, no restore (this moves the simulation: last)
-        cavs, lengths = sim.cav_ids, [libsumo.vehicle.getLength(v) for v in sim.cav_ids]
-        with quiet():
+        with one_core(), quiet():
             t0 = time.perf_counter()
-            for plan in candidates:
-                for t in range(horizon):
-                    bare_step(cavs, plan[:, t], lengths, logged(sim))
-            floor = time.perf_counter() - t0
+            runs = bare_branches(sim, candidates, state_file)
+            bare.append(time.perf_counter() - t0)
+    sim.reset()
+    with one_core(), quiet():  # the floor: the same steps straight on, no restore
+        cavs, lengths = sim.cav_ids, [libsumo.vehicle.getLength(v) for v in sim.cav_ids]
+        t0 = time.perf_counter()
+        for plan in candidates:
+            for t in range(horizon):
+                bare_step(cavs, plan[:, t], lengths, logged(sim))
+        floor = time.perf_counter() - t0
     sim.reset()
     return {"ours": min(ours), "bare": min(bare), "spread": min(spread), "floor": floor,
             "drift": drift(runs[0], runs[1])}

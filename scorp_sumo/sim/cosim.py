@@ -154,8 +154,8 @@ class BranchResult:
 @dataclass(frozen=True)
 class _Raw:
     """What one getter pass read, before any conversion: ids (CAVs first, then SUMO's vehicles, then its persons),
-    rows (front x, front y, SUMO angle, speed, length, width, kind) of the live ones, which CAVs are live, the
-    commanded CAV speeds (NaN: SUMO's), and the log step (for the replayed agents)."""
+    rows (front x, front y, SUMO angle, speed) of the live ones (their sizes are cached by id), which CAVs are
+    live, the commanded CAV speeds (NaN: SUMO's), and the log step (for the replayed agents)."""
 
     ids: list[str]
     rows: list[tuple[float, ...]]
@@ -165,31 +165,19 @@ class _Raw:
 
 
 @dataclass(frozen=True)
-class _State:
-    """Everyone in the simulation at one step, box centres: ids (N,), rows (N, 7) x, y, heading, speed, length,
-    width, kind, valid (N,), source (N,) int8. The A CAV rows come first, then SUMO's vehicles and persons, then
-    the replayed agents."""
-
-    ids: list[str]
-    rows: np.ndarray
-    valid: np.ndarray
-    source: np.ndarray
-
-
-@dataclass(frozen=True)
 class _Run:
     """The simulation at H consecutive steps, box centres. CAVs: cav (H, A, 4) x, y, heading, speed, cav_valid
-    (H, A). Everyone else present (SUMO's vehicles and persons, replayed agents), all steps one after the
-    other: rows (M, 7) x, y, heading, speed, length, width, kind, source (M,) int8, agent (M,) index into
-    names, counts (H,) rows per step."""
+    (H, A). Everyone else present (SUMO's vehicles and persons, then the replayed agents), one row per agent
+    and step: rows (M, 7) x, y, heading, speed, length, width, kind, step (M,) its step, agent (M,) index into
+    names, source (M,) int8 index into SOURCES."""
 
     cav: np.ndarray
     cav_valid: np.ndarray
     names: list[str]
     agent: np.ndarray
+    step: np.ndarray
     rows: np.ndarray
     source: np.ndarray
-    counts: np.ndarray
 
 
 class CoSim:
@@ -334,12 +322,6 @@ class CoSim:
                                 _VCLASS_KIND.get(vclass, 0))
         return self._sizes[vid]
 
-    def _person_size(self, pid: str) -> tuple[float, float, int]:
-        key = PERSON_PREFIX + pid
-        if key not in self._sizes:
-            self._sizes[key] = (libsumo.person.getLength(pid), libsumo.person.getWidth(pid), _PEDESTRIAN)
-        return self._sizes[key]
-
     def _read(self) -> _Raw:
         """One getter pass over the whole simulation, kept cheap: this runs every step of every branch."""
         veh, per = libsumo.vehicle, libsumo.person
@@ -348,78 +330,91 @@ class CoSim:
         others = [v for v in present if v not in skip]
         persons = [p for p in per.getIDList() if not per.getVehicle(p)]  # riders are inside their vehicle
         pos, ang, spd, sizes = veh.getPosition, veh.getAngle, veh.getSpeed, self._sizes
-        size, person_size = self._size, self._person_size
         if self._lost or len(others) + len(self._replay.in_sumo) != len(present) - len(self.cav_ids):
             here = set(present)
             live = [v in here and v not in self._lost for v in self.cav_ids]
         else:  # every CAV is there
             live = [True] * len(self.cav_ids)
-        rows = [(*pos(v), ang(v), spd(v), *sizes[v]) for v, ok in zip(self.cav_ids, live, strict=True) if ok]
-        rows += [(*pos(v), ang(v), spd(v), *(sizes.get(v) or size(v))) for v in others]
-        rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p),
-                  *(sizes.get(PERSON_PREFIX + p) or person_size(p))) for p in persons]
-        return _Raw([*self.cav_ids, *others, *(PERSON_PREFIX + p for p in persons)], rows, live,
-                    self._cav_speed.copy(), self.step_index)
+        rows = [(*pos(v), ang(v), spd(v)) for v, ok in zip(self.cav_ids, live, strict=True) if ok]
+        rows += [(*pos(v), ang(v), spd(v)) for v in others]
+        rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p)) for p in persons]
+        for v in others:
+            if v not in sizes:
+                self._size(v)
+        ids = [*self.cav_ids, *others, *(PERSON_PREFIX + p for p in persons)]
+        for p, key in zip(persons, ids[len(ids) - len(persons):], strict=True):
+            if key not in sizes:
+                sizes[key] = (per.getLength(p), per.getWidth(p), _PEDESTRIAN)
+        return _Raw(ids, rows, live, self._cav_speed.copy(), self.step_index)
 
-    def _state(self, read: _Raw) -> _State:
-        """A raw read → its `_State`: front x, y and SUMO angle → box centre and heading, the lost CAVs' rows
-        zeroed, the commanded CAV speeds, the replayed agents appended."""
-        a = len(self.cav_ids)
-        raw = np.fromiter(itertools.chain.from_iterable(read.rows), np.float64).reshape(-1, 7)
+    def _run(self, reads: list[_Raw]) -> _Run:
+        """Raw reads of consecutive steps → one `_Run`, converted in one vectorised pass: front x, y and SUMO
+        angle → box centre and heading, the commanded CAV speeds, the log's replayed agents added."""
+        a, h, sizes, flat = len(self.cav_ids), len(reads), self._sizes, itertools.chain.from_iterable
+        raw = np.empty((sum(len(read.rows) for read in reads), 7))
+        raw[:, :4] = np.fromiter(flat(row for read in reads for row in read.rows), np.float64).reshape(-1, 4)
+        raw[:, 4:] = np.fromiter(flat(sizes[v] for read in reads for v in itertools.chain(
+            itertools.compress(self.cav_ids, read.live), itertools.islice(read.ids, a, None))),
+            np.float64).reshape(-1, 3)
         raw[:, 0], raw[:, 1], raw[:, 2] = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
-        replay_ids, replay = self._replay.rows(read.step)
-        n_live, n_sumo = sum(read.live), len(read.rows) - sum(read.live)
-        rows = np.empty((a + n_sumo + len(replay_ids), 7))
-        if n_live == a:
-            rows[:a + n_sumo] = raw
-            valid = np.ones(len(rows), bool)
-        else:
-            live = np.array(read.live, bool)
-            rows[:a] = 0.0
-            rows[:a][live] = raw[:n_live]
-            rows[:a, 4:] = [self._sizes[v] for v in self.cav_ids]
-            rows[a:a + n_sumo] = raw[n_live:]
-            valid = np.concatenate([live, np.ones(n_sumo + len(replay_ids), bool)])
-        rows[a + n_sumo:] = replay
-        commanded = ~np.isnan(read.cav_speed)
-        rows[:a, 3][commanded] = read.cav_speed[commanded]  # SUMO's speed is stale off the network
-        source = np.ones(len(rows), np.int8)
-        source[:a], source[a + n_sumo:] = 0, 2
-        return _State(read.ids + replay_ids, rows, valid, source)
-
-    def _run(self, states: list[_State]) -> _Run:
-        """Consecutive states → one compact `_Run` (cheap to send from a forked child)."""
-        a = len(self.cav_ids)
+        live = np.array([read.live for read in reads], bool).reshape(h, a)
+        n_live, n_rows = live.sum(axis=1), np.array([len(read.rows) for read in reads], np.int64)
+        # Each read's rows are its live CAVs, then everyone else SUMO has.
+        is_cav = np.arange(len(raw)) - np.repeat(np.cumsum(n_rows) - n_rows, n_rows) < np.repeat(n_live, n_rows)
+        cav = np.zeros((h, a, 4))
+        cav[live] = raw[is_cav, :4]
+        speed = np.array([read.cav_speed for read in reads]).reshape(h, a)
+        cav[..., 3] = np.where(live & ~np.isnan(speed), speed, cav[..., 3])  # SUMO's is stale off the network
+        replays = [self._replay.rows(read.step) for read in reads]
+        n_replay = np.array([len(ids) for ids, _ in replays], np.int64)
         column: dict[str, int] = {}
-        agent = [column.setdefault(v, len(column)) for state in states for v in itertools.islice(state.ids, a, None)]
-        return _Run(np.stack([state.rows[:a, :4] for state in states]), np.stack([state.valid[:a] for state in states]),
-                    list(column), np.array(agent, np.int64), np.concatenate([state.rows[a:] for state in states]),
-                    np.concatenate([state.source[a:] for state in states]),
-                    np.array([len(state.ids) - a for state in states], np.int64))
+        agent = [column.setdefault(v, len(column)) for read in reads for v in itertools.islice(read.ids, a, None)]
+        agent += [column.setdefault(v, len(column)) for ids, _ in replays for v in ids]
+        steps = np.arange(h)
+        return _Run(cav, live, list(column), np.array(agent, np.int64),
+                    np.concatenate([np.repeat(steps, n_rows - n_live), np.repeat(steps, n_replay)]),
+                    np.concatenate([raw[~is_cav], *(rows for _, rows in replays)]).reshape(-1, 7),
+                    np.repeat(np.array([1, 2], np.int8), [int((n_rows - n_live).sum()), int(n_replay.sum())]))
 
-    def _now(self) -> _State:
+    def _now(self) -> _Run:
         with self._sumo("SUMO error while reading the state"):
-            return self._state(self._read())
+            return self._run([self._read()])
 
     def snapshot(self) -> Snapshot:
         """Every agent in the area: CAVs, SUMO's vehicles and persons near them, and the log's replayed agents."""
         with self._sumo("SUMO error while reading the state"):
-            state = self._state(self._read())
-            tls = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
-        rows, valid, source, ids = state.rows, state.valid, state.source, state.ids
-        n_cav = len(self.cav_ids)
-        # Keep the CAVs and whoever is within the area radius of a valid CAV.
-        cav_xy = rows[:n_cav, :2][valid[:n_cav]]
-        d = rows[n_cav:, None, :2] - cav_xy[None]  # (N - A, A_valid, 2)
-        near = ((d ** 2).sum(axis=-1) <= self.config.area_radius_m ** 2).any(axis=1)
-        if not near.all():
-            keep = np.concatenate([np.arange(n_cav), n_cav + np.flatnonzero(near)])
-            ids = [ids[i] for i in keep.tolist()]
-            rows, valid, source = rows[keep], valid[keep], source[keep]
-        agents = AgentArrays(
-            x=rows[:, 0], y=rows[:, 1], heading=rows[:, 2], speed=rows[:, 3], length=rows[:, 4], width=rows[:, 5],
-            kind=rows[:, 6].astype(np.int64), controlled=np.arange(len(ids)) < n_cav, valid=valid)
-        return Snapshot(self.time, tuple(ids), agents, source, tls, self._collisions)
+            read = self._read()
+        return self._snapshots([read], [(self.time, self._lights(), self._collisions)])[0]
+
+    def _lights(self) -> dict[str, str]:
+        return {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in self.roadmap.tl_ids}
+
+    def _snapshots(self, reads: list[_Raw], extras: list[tuple[float, dict[str, str], tuple]]) -> list[Snapshot]:
+        """Snapshots of consecutive steps from their raw reads (converted together) and (time, light states,
+        SUMO's collisions) of each."""
+        run, n_cav = self._run(reads), len(self.cav_ids)
+        order = np.argsort(run.step, kind="stable")
+        bounds = np.searchsorted(run.step[order], np.arange(len(reads) + 1))
+        cav_size, radius2 = self._cav_size3(), self.config.area_radius_m ** 2
+        out = []
+        for k, (time, tls, collisions) in enumerate(extras):
+            mine = order[bounds[k]:bounds[k + 1]]
+            # Keep the CAVs and whoever is within the area radius of a valid CAV.
+            d = run.rows[mine, None, :2] - run.cav[k, run.cav_valid[k], None, :2].swapaxes(0, 1)  # (N - A, A_ok, 2)
+            near = mine[((d ** 2).sum(axis=-1) <= radius2).any(axis=1)]
+            rows = np.empty((n_cav + len(near), 7))
+            rows[:n_cav, :4], rows[:n_cav, 4:], rows[n_cav:] = run.cav[k], cav_size, run.rows[near]
+            valid = np.ones(len(rows), bool)
+            valid[:n_cav] = run.cav_valid[k]
+            source = np.zeros(len(rows), np.int8)
+            source[n_cav:] = run.source[near]
+            agents = AgentArrays(
+                x=rows[:, 0], y=rows[:, 1], heading=rows[:, 2], speed=rows[:, 3], length=rows[:, 4],
+                width=rows[:, 5], kind=rows[:, 6].astype(np.int64), controlled=np.arange(len(rows)) < n_cav,
+                valid=valid)
+            ids = (*self.cav_ids, *(run.names[i] for i in run.agent[near].tolist()))
+            out.append(Snapshot(time, ids, agents, source, tls, collisions))
+        return out
 
     # --- CAVs -----------------------------------------------------------------------------------
 
@@ -474,13 +469,12 @@ class CoSim:
 
     def cav_states(self) -> tuple[np.ndarray, np.ndarray]:
         """(A, 4) x, y, heading, speed of the CAVs now and their validity (A,)."""
-        state = self._now()
-        n = len(self.cav_ids)
-        return state.rows[:n, :4], state.valid[:n]
+        run = self._now()
+        return run.cav[0], run.cav_valid[0]
 
-    def _cav_size(self) -> np.ndarray:
-        """(A, 2) length, width of the CAVs."""
-        return np.array([self._sizes[v][:2] for v in self.cav_ids], np.float64).reshape(-1, 2)
+    def _cav_size3(self) -> np.ndarray:
+        """(A, 3) length, width, kind of the CAVs."""
+        return np.array([self._sizes[v] for v in self.cav_ids], np.float64).reshape(-1, 3)
 
     # --- stepping -------------------------------------------------------------------------------
 
@@ -553,11 +547,15 @@ class CoSim:
 
     def execute(self, cav_states: np.ndarray) -> list[Snapshot]:
         """Follow planned CAV states (A, T, 4) for T steps; the snapshot after each step."""
-        out = []
-        for t in range(cav_states.shape[1]):
-            self.step(cav_states[:, t])
-            out.append(self.snapshot())
-        return out
+        self._require_running()
+        cav_states = np.asarray(cav_states, np.float64)
+        reads, extras = [], []
+        with self._sumo("SUMO error"):
+            for t in range(cav_states.shape[1]):
+                self._advance(cav_states[:, t])
+                reads.append(self._read())
+                extras.append((self.time, self._lights(), self._collisions))
+        return self._snapshots(reads, extras)
 
     def plan_from_controls(self, controls: np.ndarray) -> np.ndarray:
         """CAV controls (A, T, 2) (acceleration, yaw rate) → planned states (A, T, 4) via the dynamics."""
@@ -599,24 +597,24 @@ class CoSim:
         if candidates.ndim != 4 or candidates.shape[1] != len(self.cav_ids) or candidates.shape[3] != 4:
             raise ValueError(f"branch: candidates must be (G, A={len(self.cav_ids)}, H, 4), got {candidates.shape}")
         self._require_running()
-        start = self._run([self._now()])
+        start = self._now()
         workers = workers or self.config.branch_workers or available_cpus()
         try:
             runs = fork_map(lambda g: self._rollout(candidates[g]), len(candidates), workers)
         except ForkError as err:
             raise self._forked_error(err, f"branch candidate {err.item}") from None
-        return _branch_result(start, runs, self._cav_size())
+        return _branch_result(start, runs, self._cav_size3()[:, :2])
 
     def _rollout(self, plan: np.ndarray) -> tuple[_Run, list[tuple], dict[str, str]]:
         """In a forked child: follow one plan (A, H, 4); the states after each step."""
         self._log.detach()  # this child writes to /dev/null anyway
-        states, collisions, lost_before = [], [], set(self._lost)
+        reads, collisions, lost_before = [], [], set(self._lost)
         with self._sumo("SUMO error"):
             for h in range(plan.shape[1]):
                 self._advance(plan[:, h])
-                states.append(self._state(self._read()))
+                reads.append(self._read())
                 collisions.append(self._collisions)
-        return self._run(states), collisions, {v: why for v, why in self._lost.items() if v not in lost_before}
+        return self._run(reads), collisions, {v: why for v, why in self._lost.items() if v not in lost_before}
 
     # --- references for ADE ---------------------------------------------------------------------
 
@@ -705,7 +703,7 @@ def _branch_result(start: _Run, runs: list[tuple[_Run, list[tuple], dict[str, st
     for g, (run, _, _) in enumerate(runs):
         for step0, part in ((0, start), (1, run)):
             cols = np.array([column[v] for v in part.names], np.int64)[part.agent]
-            steps = step0 + np.repeat(np.arange(len(part.counts)), part.counts)
+            steps = step0 + part.step
             others[g, cols, steps] = part.rows[:, [0, 1, 2, 4, 5]]
             others_valid[g, cols, steps] = True
             kinds[cols], sources[cols] = part.rows[:, 6], part.source
