@@ -19,6 +19,7 @@ import contextlib
 import itertools
 import math
 import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -322,8 +323,9 @@ class CoSim:
                                 _VCLASS_KIND.get(vclass, 0))
         return self._sizes[vid]
 
-    def _read(self) -> _Raw:
-        """One getter pass over the whole simulation, kept cheap: this runs every step of every branch."""
+    def _read(self, speeds: bool = True) -> _Raw:
+        """One getter pass over the whole simulation, kept cheap: this runs every step of every branch (which
+        leaves out the speeds of everyone but the CAVs: BranchResult has no use for them)."""
         veh, per = libsumo.vehicle, libsumo.person
         present = veh.getIDList()
         skip = self._cav_set | self._replay.in_sumo if self._replay.in_sumo else self._cav_set
@@ -336,8 +338,12 @@ class CoSim:
         else:  # every CAV is there
             live = [True] * len(self.cav_ids)
         rows = [(*pos(v), ang(v), spd(v)) for v, ok in zip(self.cav_ids, live, strict=True) if ok]
-        rows += [(*pos(v), ang(v), spd(v)) for v in others]
-        rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p)) for p in persons]
+        if speeds:
+            rows += [(*pos(v), ang(v), spd(v)) for v in others]
+            rows += [(*per.getPosition(p), per.getAngle(p), per.getSpeed(p)) for p in persons]
+        else:
+            rows += [(*pos(v), ang(v), 0.0) for v in others]
+            rows += [(*per.getPosition(p), per.getAngle(p), 0.0) for p in persons]
         for v in others:
             if v not in sizes:
                 self._size(v)
@@ -350,12 +356,10 @@ class CoSim:
     def _run(self, reads: list[_Raw]) -> _Run:
         """Raw reads of consecutive steps → one `_Run`, converted in one vectorised pass: front x, y and SUMO
         angle → box centre and heading, the commanded CAV speeds, the log's replayed agents added."""
-        a, h, sizes, flat = len(self.cav_ids), len(reads), self._sizes, itertools.chain.from_iterable
+        a, h, flat = len(self.cav_ids), len(reads), itertools.chain.from_iterable
         raw = np.empty((sum(len(read.rows) for read in reads), 7))
-        raw[:, :4] = np.fromiter(flat(row for read in reads for row in read.rows), np.float64).reshape(-1, 4)
-        raw[:, 4:] = np.fromiter(flat(sizes[v] for read in reads for v in itertools.chain(
-            itertools.compress(self.cav_ids, read.live), itertools.islice(read.ids, a, None))),
-            np.float64).reshape(-1, 3)
+        raw[:, :4] = np.fromiter(flat(flat(read.rows for read in reads)), np.float64).reshape(-1, 4)
+        raw[:, 4:] = np.concatenate(self._sizes_of(reads))
         raw[:, 0], raw[:, 1], raw[:, 2] = from_sumo(raw[:, 0], raw[:, 1], raw[:, 2], raw[:, 4])
         live = np.array([read.live for read in reads], bool).reshape(h, a)
         n_live, n_rows = live.sum(axis=1), np.array([len(read.rows) for read in reads], np.int64)
@@ -368,13 +372,26 @@ class CoSim:
         replays = [self._replay.rows(read.step) for read in reads]
         n_replay = np.array([len(ids) for ids, _ in replays], np.int64)
         column: dict[str, int] = {}
-        agent = [column.setdefault(v, len(column)) for read in reads for v in itertools.islice(read.ids, a, None)]
-        agent += [column.setdefault(v, len(column)) for ids, _ in replays for v in ids]
+        agent = _indices((read.ids[a:] for read in reads), column) + _indices((ids for ids, _ in replays), column)
         steps = np.arange(h)
         return _Run(cav, live, list(column), np.array(agent, np.int64),
                     np.concatenate([np.repeat(steps, n_rows - n_live), np.repeat(steps, n_replay)]),
                     np.concatenate([raw[~is_cav], *(rows for _, rows in replays)]).reshape(-1, 7),
                     np.repeat(np.array([1, 2], np.int8), [int((n_rows - n_live).sum()), int(n_replay.sum())]))
+
+    def _sizes_of(self, reads: list[_Raw]) -> list[np.ndarray]:
+        """(N, 3) length, width, kind of each read's rows; a read with the same agents as the one before (most
+        steps) shares its array."""
+        sizes, out, last = self._sizes, [], None
+        for read in reads:
+            if last is None or read.ids != last.ids or read.live != last.live:
+                block = np.array([sizes[v] for v in itertools.chain(itertools.compress(self.cav_ids, read.live),
+                                                                     itertools.islice(read.ids, len(self.cav_ids),
+                                                                                      None))],
+                                 np.float64).reshape(-1, 3)
+            out.append(block)
+            last = read
+        return out
 
     def _now(self) -> _Run:
         with self._sumo("SUMO error while reading the state"):
@@ -525,13 +542,13 @@ class CoSim:
 
     def _drop_cavs_off_the_network(self, fronts: list[tuple[float, float]]) -> None:
         """A CAV planned farther than the match threshold from every lane has left the network: removed from SUMO
-        and reported lost, never kept as a vehicle nobody sees. Only CAVs SUMO placed off the network (lane "")
-        are looked at, and their distance to the lanes only once they have moved farther than their slack
-        (threshold - distance) from where it was last looked up: until then a lane is surely within reach."""
-        lane_id = libsumo.vehicle.getLaneID
+        and reported lost, never kept as a vehicle nobody sees. A CAV's distance to the lanes is looked up only
+        once it has moved farther than its slack (threshold - distance) from where it was last looked up: until
+        then a lane is surely within reach."""
+        lost = self._lost
         check = [a for a, (vid, (x, y), (ax, ay, slack)) in enumerate(zip(self.cav_ids, fronts, self._anchor,
                                                                              strict=True))
-                 if vid not in self._lost and math.hypot(x - ax, y - ay) > slack and lane_id(vid) == ""]
+                 if math.hypot(x - ax, y - ay) > slack and vid not in lost]
         if not check:
             return
         threshold = self.config.match_threshold_m
@@ -612,7 +629,7 @@ class CoSim:
         with self._sumo("SUMO error"):
             for h in range(plan.shape[1]):
                 self._advance(plan[:, h])
-                reads.append(self._read())
+                reads.append(self._read(speeds=False))
                 collisions.append(self._collisions)
         return self._run(reads), collisions, {v: why for v, why in self._lost.items() if v not in lost_before}
 
@@ -684,6 +701,19 @@ class _SumoCall:
         if isinstance(err, libsumo.FatalTraCIError) or self.what.startswith("SUMO could not start"):
             sim.close()  # nothing is left to step
         raise SimulationError(f"{sim.source.name}: {self.what}{where}: {message}") from None
+
+
+def _indices(groups: Iterable[list[str]], column: dict[str, int]) -> list[int]:
+    """Each group's ids → their columns (new ids get the next free one), all groups one after the other; a group
+    equal to the one before (most steps have the agents of the step before) reuses its columns."""
+    out: list[int] = []
+    last: list[str] | None = None
+    block: list[int] = []
+    for ids in groups:
+        if ids != last:
+            block, last = [column.setdefault(v, len(column)) for v in ids], ids
+        out += block
+    return out
 
 
 def _branch_result(start: _Run, runs: list[tuple[_Run, list[tuple], dict[str, str]]], cav_size: np.ndarray
