@@ -17,6 +17,7 @@ import shapely
 
 from converters.womd.types import ObjectType, Scenario
 
+MOVING_M = 1.0  # a vehicle that moves more than this in its log is "moving", whatever else it does
 ROLE_SDC = "sdc"
 ROLE_PREDICT = "tracks_to_predict"
 ROLE_INTEREST = "objects_of_interest"
@@ -29,7 +30,7 @@ class AgentConfig:
     min_valid_steps: int = field(default=10, metadata={"help": "fewer valid steps than this: replayed, not routed"})
     lane_distance_m: float = field(default=2.0, metadata={
         "help": "a vehicle is on the lanes at a step when its centre is this close to a lane centreline"})
-    on_lane_fraction: float = field(default=0.9, metadata={
+    on_lane_fraction: float = field(default=0.5, metadata={
         "help": "share of a vehicle's valid steps that must be on the lanes for it to be routed"})
 
     def __post_init__(self) -> None:
@@ -52,7 +53,7 @@ class AgentPlan:
     disposition: str  # routed | parked | replay | absent
     reason: str
     depart_step: int  # first valid step at or after the current time; -1 when absent
-    moving: bool  # the "moving vehicle" definition, for the route-coverage figure
+    moving: bool  # a vehicle that moves more than MOVING_M in its log, wherever it drives (route coverage)
 
 
 def roles_of(scenario: Scenario) -> list[tuple[str, ...]]:
@@ -101,8 +102,8 @@ def plan_agents(scenario: Scenario, config: AgentConfig = AgentConfig()) -> list
         displacement = float(np.hypot(np.ptp(t.x[i, steps]), np.ptp(t.y[i, steps]))) if steps.size else 0.0
         on_lanes = float(near[i, steps].mean()) if steps.size else 0.0
         is_vehicle = kind == ObjectType.VEHICLE
-        moving = (is_vehicle and displacement > config.min_displacement_m and steps.size >= config.min_valid_steps
-                  and on_lanes >= config.on_lane_fraction)
+        moving = bool(is_vehicle and steps.size and np.hypot(t.x[i, steps] - t.x[i, steps[0]],
+                                                              t.y[i, steps] - t.y[i, steps[0]]).max() > MOVING_M)
         if later.size == 0:
             disposition, reason = "absent", "no valid state at or after the current time"
         elif not is_vehicle:

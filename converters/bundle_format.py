@@ -22,7 +22,7 @@ from converters.errors import ConversionError
 from converters.womd.types import Scenario
 
 FORMAT_NAME = "scorp-scenario-bundle"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 MANIFEST = "bundle.json"
 FILES = {
     "net": "network.net.xml",
@@ -31,6 +31,7 @@ FILES = {
     "tracks": "tracks.npz",
     "map": "map.npz",
     "signals": "signals.npz",
+    "signal_program": "signals.add.xml",
     "report": "report.json",
 }
 # Map polyline kinds in map.npz; `type` holds the WOMD subtype (LaneType, RoadLineType, RoadEdgeType).

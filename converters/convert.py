@@ -38,7 +38,8 @@ from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
 from converters.routes import LaneIndex, RouteConfig, RouteError, VehicleRoute, match_vehicle, routes_xml
 from converters.sumo_net import NetworkConfig, NetworkResult, build_network, signal_row
-from converters.sumo_run import run_scenario, sumocfg_xml
+from converters.sumo_net.signals import signal_program_xml
+from converters.sumo_run import SumoCheck, run_scenario, sumocfg_xml
 from converters.womd.decode import read_scenario
 from converters.womd.tfrecord import TFRecordFile
 from converters.womd.types import ObjectType, Scenario
@@ -103,6 +104,50 @@ def log_fidelity(scenario: Scenario, plans: list[AgentPlan], net: sumolib.net.Ne
     return out
 
 
+def sumo_check(scenario: Scenario, plans: list[AgentPlan], routes: list[VehicleRoute], run: SumoCheck) -> dict:
+    """Plain SUMO's run of the bundle against the log, counting the hard cases: every routed vehicle (inserted
+    or not), every moving vehicle's logged steps from the current one on (driven by SUMO or not), vehicles
+    standing while their log moves. No teleport count: the run allows none (time-to-teleport -1)."""
+    t, k0 = scenario.tracks, scenario.current_time_index
+    sumo_of = {r.index: r.sumo_id for r in routes}
+    front = np.stack([t.x, t.y], axis=-1) + 0.5 * t.length[..., None] * np.stack(
+        [np.cos(t.heading), np.sin(t.heading)], axis=-1)  # (N, S, 2)
+    speed = np.hypot(t.vx, t.vy)
+    last = max((k for f in run.fronts.values() for k in f), default=k0)
+    steps = range(k0, min(last, t.valid.shape[1] - 1) + 1)
+    logged, gaps = 0, []
+    for p in plans:
+        if not p.moving:
+            continue
+        seen = run.fronts.get(sumo_of.get(p.index, ""), {})
+        for k in steps:
+            if t.valid[p.index, k]:
+                logged += 1
+                if k in seen:
+                    gaps.append(float(np.hypot(seen[k][0] - front[p.index, k, 0], seen[k][1] - front[p.index, k, 1])))
+    stuck = []
+    for r in routes:
+        run_steps, longest = 0, 0
+        for k in steps:
+            state = run.fronts.get(r.sumo_id, {}).get(k)
+            standing = state is not None and state[2] < 0.1 and t.valid[r.index, k] and speed[r.index, k] > 1.0
+            run_steps = run_steps + 1 if standing else 0
+            longest = max(longest, run_steps)
+        if longest * DT >= 2.0:
+            stuck.append({"sumo_id": r.sumo_id, "standing_s": round(longest * DT, 1)})
+    gap = np.array(gaps)
+    return {
+        "errors": list(run.errors), "warnings": run.warnings, "collisions": run.collisions,
+        "teleports": "none possible (time-to-teleport -1): stuck vehicles are counted instead",
+        "routed": len(routes), "never_inserted": sorted(r.sumo_id for r in routes if r.sumo_id not in run.fronts),
+        "stuck_over_2s": stuck,
+        "moving_vehicle_steps": logged, "sumo_driven_pct": round(100.0 * len(gaps) / logged, 2) if logged else None,
+        "displacement_m": None if not gaps else {
+            "median": round(float(np.median(gap)), 3), "mean": round(float(gap.mean()), 3),
+            "p90": round(float(np.percentile(gap, 90)), 3), "max": round(float(gap.max()), 3)},
+    }
+
+
 def _signal_arrays(scenario: Scenario, network: NetworkResult) -> dict[str, np.ndarray]:
     sig = scenario.signals
     tls_ids = sorted(network.tls_link_counts)
@@ -154,29 +199,34 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
         dispositions = [("replay" if p.index in reasons else p.disposition) for p in plans]
         roles = [p.roles for p in plans]
         # A vehicle inserted by the step that starts at t stands at its departure place at t + dt: departures
-        # and the start are one step early, so that SUMO time k * dt holds the log's step k.
-        begin = (scenario.current_time_index - 1) * DT
+        # are one step early, so that SUMO time k * dt holds the log's step k; the start is two steps early,
+        # for vehicles whose log begins inside a junction (see routes_xml).
+        begin = (scenario.current_time_index - 2) * DT
         end = (scenario.num_steps - 1) * DT
-        (tmp / FILES["routes"]).write_text(routes_xml(routes, DT, configs.routes, scenario.current_time_index))
-        (tmp / FILES["sumocfg"]).write_text(
-            sumocfg_xml(FILES["net"], FILES["routes"], begin, end, DT, configs.convert.seed))
+        (tmp / FILES["routes"]).write_text(routes_xml(routes, DT, configs.routes))
+        (tmp / FILES["sumocfg"]).write_text(sumocfg_xml(FILES["net"], FILES["routes"], begin, end, DT,
+                                                        configs.convert.seed, additional=FILES["signal_program"]))
         np.savez(tmp / FILES["tracks"],
                  **track_arrays(scenario, dispositions, roles, [by_index[p.index].sumo_id if p.index in by_index
                                                                 else "" for p in plans]))
         np.savez(tmp / FILES["map"], **map_arrays(scenario))
-        np.savez(tmp / FILES["signals"], **_signal_arrays(scenario, network))
+        signals = _signal_arrays(scenario, network)
+        np.savez(tmp / FILES["signals"], **signals)
         agents = [_agent_entry(p, dispositions[p.index], reasons.get(p.index, p.reason), by_index.get(p.index))
                   for p in plans]
         seconds["writing"] = time.perf_counter() - t0
 
         t0 = time.perf_counter()
-        full_net = sumolib.net.readNet(str(tmp / FILES["net"]), withInternal=True)
+        full_net = sumolib.net.readNet(str(tmp / FILES["net"]), withInternal=True, withPrograms=True)
+        (tmp / FILES["signal_program"]).write_text(signal_program_xml(
+            tuple(signals["tls_ids"].tolist()), signals["tls_states"], DT, full_net))
         fidelity = log_fidelity(scenario, plans, full_net, configs.convert.offroad_margin_m)
         check = None
         if configs.convert.check_seconds > 0:
-            check = run_scenario(tmp / FILES["sumocfg"], begin, configs.convert.check_seconds)
-            if check.errors:
-                raise ConversionError(f"scenario {sid}: SUMO run of the bundle failed: {check.errors[0]}")
+            run = run_scenario(tmp / FILES["sumocfg"], begin, configs.convert.check_seconds, DT)
+            if run.errors:
+                raise ConversionError(f"scenario {sid}: SUMO run of the bundle failed: {run.errors[0]}")
+            check = sumo_check(scenario, plans, routes, run)
         seconds["checks"] = time.perf_counter() - t0
 
         report = _report(scenario, plans, dispositions, reasons, routes, network, fidelity, check, seconds, source,
@@ -208,7 +258,7 @@ def _agent_entry(plan: AgentPlan, disposition: str, reason: str, route: VehicleR
         entry.update(sumo_id=route.sumo_id, route=list(route.edges), logged_edges=route.logged_edges,
                      depart_step=route.depart_step,
                      depart_lane=route.depart_lane, depart_pos=round(route.depart_pos, 3),
-                     depart_speed=round(route.depart_speed, 3))
+                     depart_speed=round(route.depart_speed, 3), inside_junction=route.inside_junction)
     return entry
 
 
@@ -218,7 +268,6 @@ def _report(scenario, plans, dispositions, reasons, routes, network, fidelity, c
     moving_routed = sum(p.index in routed_ids for p in moving)
     full = {r.index for r in routes if r.logged_edges == r.visited_edges}
     moving_full = sum(p.index in full for p in moving)
-    at_begin = sum(1 for r in routes if r.depart_step == scenario.current_time_index)
     counts: dict[str, int] = {}
     for d in dispositions:
         counts[d] = counts.get(d, 0) + 1
@@ -237,13 +286,15 @@ def _report(scenario, plans, dispositions, reasons, routes, network, fidelity, c
                 {"track_id": r.track_id, "follows_edges": r.logged_edges, "log_visits": r.visited_edges}
                 for r in routes if r.index not in full],
             "not_routed": [{"track_id": plans[i].track_id, "reason": why} for i, why in sorted(reasons.items())],
+            # Every moving vehicle (moves more than 1 m in the log, wherever) that SUMO does not drive, and why.
+            "moving_not_routed": [{"track_id": p.track_id, "disposition": d, "reason": reasons.get(p.index, p.reason)}
+                                  for p, d in zip(plans, dispositions, strict=True)
+                                  if p.moving and p.index not in routed_ids],
             "not_simulated": [{"track_id": p.track_id, "disposition": d, "reason": p.reason}
                               for p, d in zip(plans, dispositions, strict=True) if d in ("replay", "parked", "absent")
                               and p.index not in reasons],
         },
-        "sumo_check": None if check is None else {
-            **check.as_dict(), "planned_at_begin": at_begin,
-            "inserted_at_begin_pct": round(100.0 * check.inserted_at_begin / at_begin, 2) if at_begin else None},
+        "sumo_check": check,
         "log_fidelity": fidelity,
         "network": network.report,
         "decode_issues": list(scenario.issues),

@@ -61,10 +61,17 @@ class VehicleRoute:
     width: float
     height: float
     speed_factor: float  # logged top speed over the route's speed limits: drivers who speed keep doing so
+    inside_junction: bool = False  # its log begins inside a junction: it departs at the end of the lane before
 
 
+# Map matching: candidate lanes of a trace point at most this much farther from it than its nearest lane.
+_CLOSER_M = 1.0
 # A vehicle's front may stand this far past the end of its lane (over the stop line) and still depart there.
 _NOSE_OVER_STOP_LINE_M = 3.0
+# A vehicle whose log begins inside a junction, at most this far past the end of the lane it came from, and
+# this close to that lane's connection through the junction.
+_INSIDE_JUNCTION_M = 100.0
+_ENTRY_M = 3.0
 
 
 class RouteError(ValueError):
@@ -141,38 +148,94 @@ class LaneIndex:
         self.tree = shapely.STRtree(shapely.linestrings(np.stack([self.start, self.end], axis=1)))
 
     def candidates(self, xy: np.ndarray, heading: np.ndarray, radius: float, max_dh_rad: float) -> list[list[str]]:
-        """(P, 2) points, (P,) headings → per point, the edges with a lane within ``radius`` in that heading."""
-        pts, seg = self.tree.query(shapely.points(xy), predicate="dwithin", distance=radius)
+        """(P, 2) points, (P,) headings → per point, the edges with a lane within ``radius`` in that heading,
+        nearest first, leaving out those more than `_CLOSER_M` farther than the nearest (a point on one lane
+        is not a candidate of the parallel lane beside it, which map matching would otherwise pick as well)."""
+        points = shapely.points(xy)
+        pts, seg = self.tree.query(points, predicate="dwithin", distance=radius)
         dh = np.abs(np.remainder(self.heading[seg] - heading[pts] + np.pi, 2 * np.pi) - np.pi)
-        keep = dh <= max_dh_rad
+        pts, seg = pts[dh <= max_dh_rad], seg[dh <= max_dh_rad]
+        dist = shapely.distance(points[pts], self.tree.geometries[seg])
+        nearest = np.full(len(xy), np.inf)
+        np.minimum.at(nearest, pts, dist)
         out: list[list[str]] = [[] for _ in range(len(xy))]
-        for p, e in zip(pts[keep].tolist(), self.edge[seg[keep]].tolist(), strict=True):
-            name = self.edges[e]
-            if name not in out[p]:
+        for k in np.lexsort((dist, pts)).tolist():
+            p, name = int(pts[k]), self.edges[self.edge[seg[k]]]
+            if dist[k] <= nearest[p] + _CLOSER_M and name not in out[p]:
                 out[p].append(name)
         return out
 
 
-def _departure(t, i: int, steps: np.ndarray, edges: list) -> tuple[int, int, int, float]:
-    """(step, route edge index, lane index, position) of the vehicle's first state on a route lane.
+def _front(t, i: int, k: int) -> tuple[float, float]:
+    """Front-bumper centre of track i at step k (what SUMO positions)."""
+    half, heading = 0.5 * float(t.length[i, k]), float(t.heading[i, k])
+    return float(t.x[i, k]) + half * math.cos(heading), float(t.y[i, k]) + half * math.sin(heading)
 
-    SUMO cannot insert vehicles on junction-internal lanes: a vehicle inside a junction at the current
-    time departs at its first later step where its front bumper lies on a lane of its route.
+
+def _on_edges(edges: list, front: tuple[float, float]) -> bool:
+    """The point lies on a lane of one of ``edges``."""
+    return any(lane.getClosestLanePosAndDist(front)[1] <= 0.5 * lane.getWidth() + 0.5
+               for edge in edges for lane in edge.getLanes())
+
+
+def _entry_edge(first, front: tuple[float, float]):
+    """The edge a vehicle came from when its front lies inside the junction before route edge ``first``: the
+    incoming edge whose connection into ``first`` passes within `_ENTRY_M` of it (connections drawn as the
+    quadratic curve the two lanes' directions span); None when the front is on ``first`` or none passes near."""
+    best, best_d = None, _ENTRY_M
+    point = shapely.Point(front)
+    if _on_edges([first], front):
+        return None  # on it already
+    for edge, connections in first.getIncoming().items():
+        for con in connections:
+            a, b = con.getFromLane().getShape(), con.getToLane().getShape()
+            p0, p1, p2 = np.array(a[-1][:2]), np.array(b[0][:2]), np.array(b[1][:2]) if len(b) > 1 else None
+            d0 = p0 - np.array(a[-2][:2]) if len(a) > 1 else np.zeros(2)
+            control = _corner(p0, d0, p1, p1 - p2 if p2 is not None else np.zeros(2))
+            u = np.linspace(0.0, 1.0, 17)[:, None]
+            curve = (1 - u) ** 2 * p0 + 2 * (1 - u) * u * control + u ** 2 * p1
+            d = shapely.distance(shapely.LineString(curve), point)
+            if d < best_d:
+                best, best_d = edge, d
+    return best
+
+
+def _corner(p0: np.ndarray, d0: np.ndarray, p1: np.ndarray, d1: np.ndarray) -> np.ndarray:
+    """Where the line through p0 along d0 meets the line through p1 along d1 (the midpoint where they do not)."""
+    m = np.column_stack([d0, -d1])
+    if abs(np.linalg.det(m)) < 1e-9:
+        return 0.5 * (p0 + p1)
+    u, v = np.linalg.solve(m, p1 - p0)
+    return p0 + u * d0 if u > 0 and v > 0 else 0.5 * (p0 + p1)
+
+
+def _departure(t, i: int, steps: np.ndarray, edges: list) -> tuple[int, int, int, float, bool]:
+    """(step, route edge index, lane index, position, inside a junction) where the vehicle enters SUMO: its
+    first logged step.
+
+    On a lane of its route: there. Inside a junction (SUMO cannot insert on junction-internal lanes): at the
+    end of the lane it came from (the co-simulation moves it to its logged pose at once; plain sumo has it
+    that far behind). A vehicle on neither departs at its first later step on a route lane.
     """
-    for k in steps.tolist():
-        length, heading = float(t.length[i, k]), float(t.heading[i, k])
-        front = (t.x[i, k] + 0.5 * length * math.cos(heading), t.y[i, k] + 0.5 * length * math.sin(heading))
+    for n, k in enumerate(steps.tolist()):
+        front = _front(t, i, k)
+        inside = None
         for j in range(min(3, len(edges))):
             for lane in edges[j].getLanes():
                 if not lane.allows("passenger"):
                     continue
                 pos, dist = lane.getClosestLanePosAndDist(front)
                 if 0.0 < pos < lane.getLength() and dist <= 0.5 * lane.getWidth() + 0.5:
-                    return k, j, lane.getIndex(), pos
+                    return k, j, lane.getIndex(), pos, False
                 if pos >= lane.getLength() and dist <= _NOSE_OVER_STOP_LINE_M:
                     # Queued with its nose over the stop line, where the junction begins.
-                    return k, j, lane.getIndex(), lane.getLength() - 0.1
-    raise RouteError("never on a lane of its route (inside junctions for all its logged steps)")
+                    return k, j, lane.getIndex(), lane.getLength() - 0.1, False
+                past = pos >= lane.getLength() - 0.5 and dist <= _INSIDE_JUNCTION_M and j + 1 < len(edges)
+                if n == 0 and past and (inside is None or dist < inside[3]):
+                    inside = (k, j, lane.getIndex(), dist, lane.getLength() - 0.1)
+        if inside is not None:
+            return inside[0], inside[1], inside[2], inside[4], True
+    raise RouteError("never on a lane of its route, nor inside a junction just after one")
 
 
 def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lanes: LaneIndex,
@@ -209,12 +272,20 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lan
                       and indices[j] is not None), None)
     if at_depart is None:
         raise RouteError("map matching lost the vehicle at its departure")
-    from_depart = _dedupe(matched[indices[at_depart]:])
+    # From the edge before the one matched at the departure: a vehicle inside a junction came from there.
+    from_depart = _dedupe(matched[max(indices[at_depart] - 1, 0):])
     edges = _connected_run(net, from_depart, config.fill_gaps_m)
     visited = len(from_depart)
     logged = len(edges)
     edges = extend(edges, config.extend_m)
-    s, start, lane, pos = _departure(t, i, steps[steps >= plan.depart_step], edges[:logged])
+    k0 = int(steps[steps >= plan.depart_step][0])
+    front = _front(t, i, k0)
+    for j in range(min(2, logged)):  # its log begins inside the junction before route edge j: it came from there
+        entry = _entry_edge(edges[j], front) if not _on_edges(edges[:j], front) else None
+        if entry is not None:
+            edges, logged, visited = [entry, *edges[j:]], logged - j + 1, visited - j + 1
+            break
+    s, start, lane, pos, inside = _departure(t, i, steps[steps >= plan.depart_step], edges[:logged])
     edges, logged, visited = edges[start:], logged - start, visited - start
     speed = np.hypot(t.vx[i, steps], t.vy[i, steps])
     limit = min(e.getSpeed() for e in edges[:logged])
@@ -226,7 +297,7 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lan
         logged_edges=logged, visited_edges=visited, depart_step=s, depart_lane=lane, depart_pos=pos,
         depart_speed=depart_speed,
         length=float(np.median(t.length[i, steps])), width=float(np.median(t.width[i, steps])),
-        height=float(np.median(t.height[i, steps])), speed_factor=factor,
+        height=float(np.median(t.height[i, steps])), speed_factor=factor, inside_junction=inside,
     )
 
 
@@ -240,14 +311,15 @@ def _connected_run(net: sumolib.net.Net, edges: list, max_gap_m: float) -> list:
     return edges[:1]
 
 
-def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin_step: int) -> str:
+def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig) -> str:
     """The .rou.xml text: one vType per vehicle (its logged size), vehicles sorted by departure.
 
     Departures are written one step early (see `converters.convert`): at SUMO time k * dt a vehicle
-    stands where the log has it at step k. Vehicles present at the current step (``begin_step``) are
-    inserted exactly where the log has them,
-    even close together (insertionChecks none); later ones use SUMO's checks and wait if SUMO's own
-    traffic, which no longer follows the log, occupies their place.
+    stands where the log has it at step k. Every vehicle is inserted at its logged step and place, even
+    close to others or behind a light held red (insertionChecks none): where SUMO's traffic does not
+    follow the log, that can be a collision SUMO reports, never a vehicle left pending. One whose log
+    begins inside a junction departs a step earlier still, at the end of the lane before it, so that the
+    co-simulation can move it to its logged place by its first logged step.
     """
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
@@ -256,11 +328,10 @@ def routes_xml(routes: list[VehicleRoute], dt: float, config: RouteConfig, begin
         lines.append(f'    <vType id="{r.sumo_id}_type" vClass="passenger" length="{r.length:.3f}" '
                      f'width="{r.width:.3f}" height="{r.height:.3f}" minGap="{config.min_gap_m:.2f}" '
                      f'sigma="{config.driver_sigma:.2f}" speedFactor="{r.speed_factor:.3f}" speedDev="0"/>')
-    for r in sorted(routes, key=lambda r: (r.depart_step, r.sumo_id)):
-        checks = ' insertionChecks="none"' if r.depart_step == begin_step else ""
+    for r in sorted(routes, key=lambda r: (r.depart_step - r.inside_junction, r.sumo_id)):  # SUMO skips unsorted
         lines.append(f'    <vehicle id={quoteattr(r.sumo_id)} type="{r.sumo_id}_type" '
-                     f'depart="{(r.depart_step - 1) * dt:.2f}" departLane="{r.depart_lane}" '
-                     f'departPos="{r.depart_pos:.3f}" departSpeed="{r.depart_speed:.3f}"{checks}>')
+                     f'depart="{(r.depart_step - 1 - r.inside_junction) * dt:.2f}" departLane="{r.depart_lane}" '
+                     f'departPos="{r.depart_pos:.3f}" departSpeed="{r.depart_speed:.3f}" insertionChecks="none">')
         lines.append(f'        <route edges="{" ".join(r.edges)}"/>')
         lines.append('    </vehicle>')
     lines.append('</routes>')

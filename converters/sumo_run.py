@@ -19,46 +19,37 @@ def sumo_binary(name: str = "sumo") -> str:
 
 @dataclass(frozen=True)
 class SumoCheck:
-    """What a plain SUMO run of a scenario showed."""
+    """What a plain SUMO run of a scenario showed; ``fronts``: vehicle id → {step: (front x, front y, speed)}."""
 
     errors: tuple[str, ...]
     warnings: int
-    teleports: int
     collisions: int
-    inserted_at_begin: int
-    running_at_end: int
-
-    def as_dict(self) -> dict:
-        return {"errors": list(self.errors), "warnings": self.warnings, "teleports": self.teleports,
-                "collisions": self.collisions, "inserted_at_begin": self.inserted_at_begin,
-                "running_at_end": self.running_at_end}
+    fronts: dict[str, dict[int, tuple[float, float, float]]]
 
 
-def run_scenario(sumocfg: Path, begin: float, duration: float, timeout_s: float = 120.0) -> SumoCheck:
-    """Run ``sumocfg`` from ``begin`` for ``duration`` seconds with teleporting off; count what happened."""
+def run_scenario(sumocfg: Path, begin: float, duration: float, dt: float, timeout_s: float = 120.0) -> SumoCheck:
+    """Run ``sumocfg`` as it is (the settings the co-simulation starts from: no teleports, collisions
+    warned) from ``begin`` for ``duration`` seconds; every vehicle's front position and speed per step."""
     with tempfile.TemporaryDirectory(prefix="scorp-sumo-check-") as tmp:
         tmp = Path(tmp)
         cmd = [sumo_binary(), "-c", str(sumocfg), "--begin", f"{begin:.2f}", "--end", f"{begin + duration:.2f}",
-               "--time-to-teleport", "-1", "--no-step-log", "true",
-               "--message-log", str(tmp / "messages.log"), "--error-log", str(tmp / "errors.log"),
-               "--summary-output", str(tmp / "summary.xml"), "--statistic-output", str(tmp / "stats.xml")]
+               "--no-step-log", "true", "--error-log", str(tmp / "errors.log"),
+               "--fcd-output", str(tmp / "fcd.xml"), "--statistic-output", str(tmp / "stats.xml")]
         proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout_s, check=False)
         log = (tmp / "errors.log").read_text() if (tmp / "errors.log").exists() else proc.stderr
         errors = tuple(line for line in log.splitlines() if line.startswith("Error"))
         if proc.returncode != 0 and not errors:
             errors = (f"sumo exited with code {proc.returncode}: {(proc.stderr or proc.stdout).strip()[:300]}",)
-        warnings = sum(line.startswith("Warning") for line in log.splitlines())
-        steps = ET.parse(tmp / "summary.xml").getroot().findall("step") if (tmp / "summary.xml").exists() else []
+        fronts: dict[str, dict[int, tuple[float, float, float]]] = {}
+        if (tmp / "fcd.xml").exists():
+            for step in ET.parse(tmp / "fcd.xml").getroot().iter("timestep"):
+                k = round(float(step.get("time")) / dt)
+                for v in step.iter("vehicle"):
+                    fronts.setdefault(v.get("id"), {})[k] = (float(v.get("x")), float(v.get("y")),
+                                                             float(v.get("speed")))
         stats = ET.parse(tmp / "stats.xml").getroot() if (tmp / "stats.xml").exists() else None
-    first = steps[0] if steps else None
-    last = steps[-1] if steps else None
-    teleports = _stat(stats, "teleports", "total")
-    collisions = _stat(stats, "safety", "collisions")
-    return SumoCheck(
-        errors=errors, warnings=warnings, teleports=teleports, collisions=collisions,
-        inserted_at_begin=int(first.get("inserted", 0)) if first is not None else 0,
-        running_at_end=int(last.get("running", 0)) if last is not None else 0,
-    )
+    return SumoCheck(errors=errors, warnings=sum(line.startswith("Warning") for line in log.splitlines()),
+                     collisions=_stat(stats, "safety", "collisions"), fronts=fronts)
 
 
 def _stat(stats: ET.Element | None, tag: str, attribute: str) -> int:
@@ -67,13 +58,15 @@ def _stat(stats: ET.Element | None, tag: str, attribute: str) -> int:
 
 
 def sumocfg_xml(net: str, routes: str, begin: float, end: float, step: float, seed: int, load_state: str = "",
-                state_offset: float = 0.0, comment: str = "") -> str:
+                state_offset: float = 0.0, comment: str = "", additional: str = "") -> str:
     """A .sumocfg that plain sumo / sumo-gui open: research defaults (no teleports, collision warnings).
 
-    ``load_state``: a saved SUMO state to start from, its times shifted by ``state_offset`` seconds.
+    ``load_state``: a saved SUMO state to start from, its times shifted by ``state_offset`` seconds;
+    ``additional``: additional files (the logged signal programs, say).
     """
     state = (f'        <load-state value="{load_state}"/>\n'
              f'        <load-state.offset value="{state_offset:.2f}"/>\n') if load_state else ""
+    state += f'        <additional-files value="{additional}"/>\n' if additional else ""
     note = f"    <!-- {comment} -->\n" if comment else ""
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" \

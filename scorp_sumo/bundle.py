@@ -106,8 +106,8 @@ class Bundle:
 
     @property
     def sumo_begin_time(self) -> float:
-        """Where the .sumocfg starts: one step before the current step (see converters.convert)."""
-        return (self.current_time_index - 1) * self.dt
+        """Where the .sumocfg starts: before the current step (see converters.convert)."""
+        return float(self.manifest["sumo_begin_time"])
 
 
 def _npz(path: Path, fields: tuple[str, ...]) -> dict[str, np.ndarray]:

@@ -45,10 +45,41 @@ def _report(folder: Path) -> dict:
 def test_sumo_runs_bundle_and_inserts_vehicles(converted: dict[str, Path], name: str) -> None:
     if name not in converted:
         pytest.skip("real WOMD record absent")
-    check = _report(converted[name])["sumo_check"]
-    assert check["errors"] == [] and check["teleports"] == 0
-    assert check["planned_at_begin"] > 0
-    assert check["inserted_at_begin_pct"] >= 90.0
+    report = _report(converted[name])
+    check, bundle = report["sumo_check"], load_bundle(converted[name])
+    assert check["errors"] == []
+    assert "teleports" in check and not isinstance(check["teleports"], int)  # none possible: not a fake 0
+    # Every routed vehicle enters plain SUMO; those that stand where their log moves are listed.
+    assert check["routed"] == len(bundle.tracks.where("routed")) > 0 and check["never_inserted"] == []
+    assert all(s["standing_s"] >= 2.0 for s in check["stuck_over_2s"])
+    assert check["moving_vehicle_steps"] > 0 and 0 < check["sumo_driven_pct"] <= 100.0
+    assert check["displacement_m"]["max"] >= check["displacement_m"]["p90"] >= check["displacement_m"]["median"]
+
+
+@pytest.mark.parametrize("name", [*SYNTHETIC, "motion_data_one_scenario"])
+def test_plain_sumo_shows_the_logged_signal_states(converted: dict[str, Path], name: str) -> None:
+    """The bundle's .sumocfg alone (no co-simulation setting anything) replays every logged light state."""
+    if name not in converted:
+        pytest.skip("real WOMD record absent")
+    import libsumo
+
+    bundle = load_bundle(converted[name])
+    signals = bundle.signals
+    libsumo.start(["sumo", "-c", str(bundle.sumocfg), "--no-warnings", "true", "--no-step-log", "true"])
+    try:
+        checked = 0
+        for _ in range(bundle.num_steps + 20):
+            k = round(libsumo.simulation.getTime() / bundle.dt)
+            if k >= bundle.num_steps:
+                break
+            for j, tls in enumerate(signals.tls_ids):
+                if signals.tls_states[k, j]:
+                    assert libsumo.trafficlight.getRedYellowGreenState(tls) == signals.tls_states[k, j], (tls, k)
+                    checked += 1
+            libsumo.simulationStep()
+    finally:
+        libsumo.close()
+    assert checked >= (bundle.num_steps - bundle.current_time_index) * len(signals.tls_ids)
 
 
 @pytest.mark.parametrize("name", [*SYNTHETIC, "motion_data_one_scenario"])
@@ -57,11 +88,18 @@ def test_routes_and_log_fidelity(converted: dict[str, Path], name: str) -> None:
         pytest.skip("real WOMD record absent")
     report = _report(converted[name])
     agents = report["agents"]
-    assert agents["moving_vehicles"] > 0
+    # "Moving": every vehicle that moves more than 1 m in its log, counted from the log itself.
+    bundle = load_bundle(converted[name])
+    t = bundle.tracks
+    moving = {int(t.ids[i]) for i in range(len(t.ids)) if t.object_type[i] == 1 and t.valid[i].any() and np.hypot(
+        t.x[i, t.valid[i]] - t.x[i, t.valid[i]][0], t.y[i, t.valid[i]] - t.y[i, t.valid[i]][0]).max() > 1.0}
+    assert agents["moving_vehicles"] == len(moving) > 0
+    routed = {int(t.ids[i]) for i in t.where("routed")}
+    assert agents["moving_vehicles_routed"] == len(moving & routed)
+    # Every moving vehicle that is not routed is listed with its reason, and every route cut short too.
+    assert {a["track_id"] for a in agents["moving_not_routed"]} == moving - routed
+    assert all(a["reason"] for a in agents["moving_not_routed"])
     assert agents["moving_routed_full_path_pct"] >= 85.0
-    # Every moving vehicle not routed along its full path is listed with a reason.
-    listed = {a["track_id"] for a in agents["not_routed"]} | {a["track_id"] for a in agents["routes_cut_short"]}
-    assert len(listed) >= agents["moving_vehicles"] - agents["moving_vehicles_routed_full_path"]
     fidelity = report["log_fidelity"]
     assert fidelity["offroad_pct_vs_road_edges"] < 1.0
     assert fidelity["offroad_pct_vs_sumo_lanes"] is not None

@@ -136,6 +136,8 @@ def test_generated_bundles_load_and_replay_exactly(generated: list[Path]) -> Non
             k = sim.step_index + 1
             sim.step(np.array([[t.x[sdc, k], t.y[sdc, k], t.heading[sdc, k], 0.0]]))
             snap = sim.snapshot()
+            recorded = dict(zip(bundle.signals.tls_ids, bundle.signals.tls_states[k], strict=True))
+            assert snap.tls_states == recorded  # the bundle's signal program replays the recorded lights
             for r in range(snap.num_cavs, len(snap.ids)):
                 i = ids[snap.ids[r]]
                 assert t.valid[i, k]

@@ -2,7 +2,8 @@
 
 A WOMD signal sits on a lane inside the intersection (stop point at its start); that lane becomes
 junction connections, each with a link index of the junction's traffic light (one tlLogic per
-junction, tl id = junction id). For time past the log the net keeps netconvert's static program.
+junction, tl id = junction id). The bundle's `signal_program_xml` replays the logged states in plain
+SUMO; past the log each light goes on with netconvert's static program.
 """
 
 from __future__ import annotations
@@ -86,3 +87,49 @@ def tls_states(row: Mapping[int, SignalState], links: Mapping[int, tuple[str, tu
     for (tls, i), ch in chosen.items():
         states[tls][i] = ch
     return {tls: "".join(s) for tls, s in states.items()}
+
+
+def _similarity(a: str, b: str) -> int:
+    """Links on which two SUMO state strings agree about stop, caution or go."""
+    kind = {"r": 0, "s": 0, "y": 1, "u": 1, "g": 2, "G": 2, "o": 2, "O": 2}
+    return sum(kind.get(x, 3) == kind.get(y, 3) for x, y in zip(a, b, strict=False))
+
+
+def signal_program_xml(tls_ids: tuple[str, ...], states: np.ndarray, dt: float, net: sumolib.net.Net,
+                       after_seconds: float = 3600.0) -> str:
+    """An additional file whose programs replay the logged SUMO states, so that plain sumo shows them too.
+
+    states (S, T): the state string of each traffic light at log step k (SUMO time k * dt; '' where the log
+    has none: the state before it holds). After the log, each light goes on with its static program (read
+    from ``net``, loaded with withPrograms=True) from the phase most like its last logged state, for
+    ``after_seconds``: one program per light, so that it is active from the start and SUMO's insertion
+    checks see every state it will show. Offset -dt: SUMO shows a phase one step after it begins.
+    """
+    programs = {tls.getID(): next(iter(tls.getPrograms().values()), None) for tls in net.getTrafficLights()}
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<additional>"]
+    for j, tls in enumerate(tls_ids):
+        column = [str(s) for s in states[:, j]]
+        first = next((s for s in column if s), "")
+        if not first:
+            continue
+        phases: list[list] = []  # [state, duration] runs
+        for s in column:
+            s = s or (phases[-1][0] if phases else first)
+            if phases and phases[-1][0] == s:
+                phases[-1][1] += dt
+            else:
+                phases.append([s, dt])
+        static = programs.get(tls)
+        cycle = [(ph.state, float(ph.duration)) for ph in static.getPhases()] if static else []
+        if cycle and sum(d for _, d in cycle) > 0:
+            start = max(range(len(cycle)), key=lambda i: (_similarity(cycle[i][0], phases[-1][0]), -i))
+            cycle = cycle[start:] + cycle[:start]
+            repeats = int(np.ceil(after_seconds / sum(d for _, d in cycle)))
+            phases += [list(ph) for _ in range(repeats) for ph in cycle]
+        else:
+            phases[-1][1] += after_seconds
+        lines.append(f'    <tlLogic id="{tls}" programID="scorp_log" offset="{-dt:.2f}" type="static">')
+        lines += [f'        <phase duration="{d:.2f}" state="{s}"/>' for s, d in phases]
+        lines.append("    </tlLogic>")
+    lines.append("</additional>")
+    return "\n".join(lines) + "\n"

@@ -5,8 +5,9 @@ libsumo runs ONE simulation per process (a second `start` silently discards the 
 
 Time: SUMO time t holds log step round(t / dt). Every step, in order: CAVs are placed at their
 planned pose for the end of the step (moveToXY: the exact position, on or off the road, SUMO's own
-speed and lane-change logic off), the log's replayed agents at their logged pose, SUMO steps, logged
-signal states are applied while the log lasts, and the new state is read back with plain getters.
+speed and lane-change logic off), the log's replayed agents at their logged pose, SUMO steps, and the
+new state is read back with plain getters. A bundle's lights replay their logged states by themselves
+(its signal program), as they do in plain sumo.
 
 Branching (`branch`) runs each candidate in a child forked from this process (`scorp_sumo.sim.fork`),
 the one way to continue a SUMO simulation exactly, whatever its randomness; this process's
@@ -30,6 +31,7 @@ import sumolib
 
 from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene_arrays import AgentArrays
+from scorp_sumo.sim.background import BACKGROUNDS, LogGuidance
 from scorp_sumo.sim.fork import ForkError, available_cpus, fork_map
 from scorp_sumo.sim.poses import from_sumo, to_sumo
 from scorp_sumo.sim.replay import LogReplay
@@ -72,6 +74,10 @@ class SimConfig:
     start_time: float = field(default=20.0, metadata={
         "help": "plain SUMO scenarios: simulation time (s) at which CAVs are chosen and the episode starts"})
     episode_seconds: float = field(default=8.0, metadata={"help": "closed-loop episode length (s)"})
+    background: str = field(default="log", metadata={
+        "help": "what the routed vehicles of a converted bundle do: log (SUMO drives them along their logged "
+                "speeds and lanes, reacting to the CAVs), sumo (SUMO's own drivers), replay (the log, reacting "
+                "to nothing); a plain .sumocfg has no log: sumo"})
     match_threshold_m: float = field(default=100.0, metadata={
         "help": "a CAV planned farther than this from every lane has left the network: it is removed from SUMO "
                 "and reported lost (closer, it is placed exactly where planned, on or off the road)"})
@@ -84,6 +90,8 @@ class SimConfig:
     def __post_init__(self) -> None:
         if self.step_length <= 0 or self.episode_seconds <= 0:
             raise ValueError("SimConfig: step_length and episode_seconds must be > 0")
+        if self.background not in BACKGROUNDS:
+            raise ValueError(f"SimConfig.background must be one of {BACKGROUNDS}, got {self.background!r}")
         if self.cav_selection not in CAV_SELECTIONS:
             raise ValueError(f"SimConfig.cav_selection must be one of {CAV_SELECTIONS}, got {self.cav_selection!r}")
         if self.polyline_points < 2:
@@ -211,6 +219,8 @@ class CoSim:
         self.selection_note = ""
         self.reference: tuple[np.ndarray, np.ndarray] | None = None
         self._replay = LogReplay(source.bundle)
+        self._background = LogGuidance(source.bundle, self.net, config.background, config.step_length,
+                                       self._replay.ids)
 
     # --- lifecycle ------------------------------------------------------------------------------
 
@@ -237,6 +247,7 @@ class CoSim:
         self._lost, self._collisions, self.cav_ids = {}, (), ()  # cav_ids also resets the CAV arrays
         bundle = self.source.bundle
         start = bundle.begin_time if bundle else self.config.start_time
+        self._background.reset()
         with self._sumo("SUMO error"):
             self._replay.start(self._first_edge)
             while libsumo.simulation.getTime() < start - 1e-6:
@@ -373,11 +384,14 @@ class CoSim:
         n_replay = np.array([len(ids) for ids, _ in replays], np.int64)
         column: dict[str, int] = {}
         agent = _indices((read.ids[a:] for read in reads), column) + _indices((ids for ids, _ in replays), column)
+        agent_index = np.array(agent, np.int64)
+        source = np.repeat(np.array([1, 2], np.int8), [int((n_rows - n_live).sum()), int(n_replay.sum())])
+        if self._background.mode == "replay":  # the routed vehicles replay their logs: not SUMO's drivers
+            source[np.array([v in self._background.ids for v in column], bool)[agent_index]] = 2
         steps = np.arange(h)
-        return _Run(cav, live, list(column), np.array(agent, np.int64),
+        return _Run(cav, live, list(column), agent_index,
                     np.concatenate([np.repeat(steps, n_rows - n_live), np.repeat(steps, n_replay)]),
-                    np.concatenate([raw[~is_cav], *(rows for _, rows in replays)]).reshape(-1, 7),
-                    np.repeat(np.array([1, 2], np.int8), [int((n_rows - n_live).sum()), int(n_replay.sum())]))
+                    np.concatenate([raw[~is_cav], *(rows for _, rows in replays)]).reshape(-1, 7), source)
 
     def _sizes_of(self, reads: list[_Raw]) -> list[np.ndarray]:
         """(N, 3) length, width, kind of each read's rows; a read with the same agents as the one before (most
@@ -513,9 +527,10 @@ class CoSim:
             fronts = self._place_cavs(cav_states)
         else:
             self._cav_speed[:] = np.nan
-        self._replay.place(self.step_index + 1)
+        k = self.step_index + 1
+        self._replay.place(k)
+        self._background.guide(k, libsumo.vehicle.getIDList(), self._cav_set)
         libsumo.simulationStep()
-        self._apply_log()
         self._collisions = tuple((c.collider, c.victim, c.type) for c in libsumo.simulation.getCollisions())
         arrived = libsumo.simulation.getArrivedIDList()
         if arrived:
@@ -585,21 +600,6 @@ class CoSim:
             states = rollout(torch.from_numpy(state), torch.from_numpy(np.asarray(controls, np.float64)),
                              self.config.step_length)
         return states.numpy()
-
-    def _apply_log(self) -> None:
-        """Logged signal states while the log lasts; SUMO's own programs after it."""
-        bundle = self.source.bundle
-        if bundle is None or not bundle.signals.tls_ids:
-            return
-        k = self.step_index
-        if k < bundle.num_steps:
-            for j, tls in enumerate(bundle.signals.tls_ids):
-                state = str(bundle.signals.tls_states[k, j])
-                if state:
-                    libsumo.trafficlight.setRedYellowGreenState(tls, state)
-        elif k == bundle.num_steps:
-            for tls in bundle.signals.tls_ids:
-                libsumo.trafficlight.setProgram(tls, "0")
 
     # --- branching ------------------------------------------------------------------------------
 

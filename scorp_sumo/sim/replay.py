@@ -53,6 +53,11 @@ class LogReplay:
                              t.length[i, k], t.width[i, k], kind[present]], axis=1)
             self.steps[k] = ([ids[j] for j in np.flatnonzero(present)], rows)
 
+    @property
+    def ids(self) -> tuple[str, ...]:
+        """Every replayed agent's id."""
+        return tuple(self._types)
+
     def rows(self, k: int) -> tuple[list[str], np.ndarray]:
         """Ids and (R, 7) rows x, y, heading, speed, length, width, kind (box centres) at log step ``k``."""
         return self.steps.get(k, ([], np.zeros((0, 7))))

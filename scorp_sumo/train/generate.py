@@ -6,11 +6,11 @@ incl. the current one, 80 future steps, 0.1 s) of every vehicle are cut from the
 as bundles in the format of `scorp convert` (loadable with `scorp_sumo.bundle.load_bundle`).
 
 Replay: a generated bundle holds SUMO's saved state at the window's current step (``state.xml``,
-flows removed, its times shifted by ``load-state.offset`` so that SUMO time k * dt holds window
-step k) and a routes file with the vehicles that enter later, each departing one step before its
-first recorded step at its recorded lane, position and speed. `CoSim.reset()` on a generated bundle
-therefore finds every vehicle exactly where the recording has it at the current step (junction
-interiors included), with the recorded traffic-light states applied from the log.
+flows and light states removed, its times shifted by ``load-state.offset`` so that SUMO time k * dt
+holds window step k), a routes file with the vehicles that enter later, each departing one step
+before its first recorded step at its recorded lane, position and speed, and a signal program that
+replays the recorded light states. `CoSim.reset()` on a generated bundle therefore finds every
+vehicle exactly where the recording has it at the current step (junction interiors included).
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
+import sumolib
 
 from converters.bundle_format import (
     DISPOSITIONS,
@@ -37,12 +38,15 @@ from converters.bundle_format import (
     write_atomically,
     write_json,
 )
+from converters.sumo_net.signals import signal_program_xml
 from converters.sumo_run import sumocfg_xml
 from scorp_sumo.config import add_config_arguments, config_from_args
 
 STATE_FILE = "state.xml"
 _VEHICLE = 1  # WOMD ObjectType.VEHICLE
-_FLOW_STATE = re.compile(r"\s*<flowState\b[^>]*/>")
+# Flows are removed (the recorded vehicles are all there is), and so are the lights' states: the bundle's
+# signal program replays the recorded ones.
+_DROPPED_STATE = re.compile(r"\s*<(?:flowState|tlLogic)\b[^>]*/>")
 
 
 @dataclass(frozen=True)
@@ -247,13 +251,15 @@ class _Window:
         cfg, job, n = self.config, self.job, len(self.tracks)
         dt, s, k = cfg.dt, cfg.window_steps, self.current
         shutil.copyfile(net, folder / FILES["net"])
-        (folder / STATE_FILE).write_text(_FLOW_STATE.sub("", state.read_text()))
+        (folder / STATE_FILE).write_text(_DROPPED_STATE.sub("", state.read_text()))
+        (folder / FILES["signal_program"]).write_text(signal_program_xml(
+            self.tls_ids, self.signals, dt, sumolib.net.readNet(str(net), withPrograms=True)))
         later = [i for i in range(n) if self.first[i] > k]
         (folder / FILES["routes"]).write_text(self._routes_xml(later))
         # Starts at the current step from the saved state (times shifted by the recording's offset).
         (folder / FILES["sumocfg"]).write_text(sumocfg_xml(
             FILES["net"], FILES["routes"], k * dt, (s - 1) * dt, dt, job.seed, load_state=STATE_FILE,
-            state_offset=self.time_offset,
+            state_offset=self.time_offset, additional=FILES["signal_program"],
             comment=f"demand factor of the recorded run: {job.scale:g} (the saved state holds its vehicles)"))
         sdc = np.arange(n) == self.sdc
         heading = self.state[..., 2]
@@ -303,7 +309,8 @@ class _Window:
             "configs": {"generate": asdict(cfg)}})
 
     def _routes_xml(self, later: list[int]) -> str:
-        """Vehicles that enter after the current step: one step early, where and how fast they entered."""
+        """Vehicles that enter after the current step: one step early, where and how fast they entered, whatever
+        stands near (insertionChecks none), as in converted bundles."""
         dt = self.config.dt
         lines = ['<?xml version="1.0" encoding="UTF-8"?>', "<routes>"]
         for i in later:
@@ -316,7 +323,7 @@ class _Window:
             speed = t.rows[t.first][3]
             lines.append(f'    <vehicle id={quoteattr(t.sumo_id)} type={quoteattr(t.sumo_id + "_type")} '
                          f'depart="{(self.first[i] - 1) * dt:.2f}" departLane="{t.lane_index}" '
-                         f'departPos="{t.lane_pos:.3f}" departSpeed="{speed:.3f}">')
+                         f'departPos="{t.lane_pos:.3f}" departSpeed="{speed:.3f}" insertionChecks="none">')
             lines.append(f'        <route edges="{" ".join(t.route)}"/>')
             lines.append("    </vehicle>")
         lines.append("</routes>")
