@@ -8,6 +8,7 @@ Bump FORMAT_VERSION on any incompatible change; loaders refuse other versions.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import re
@@ -42,9 +43,13 @@ _SAFE = re.compile(r"[^A-Za-z0-9._-]+")
 
 
 def folder_name(scenario_id: str, fallback: str) -> str:
-    """A scenario id made safe as one folder name: no separators, no leading dots, bounded length."""
+    """A scenario id made safe as one folder name: no separators, no leading dots, bounded length. An id that
+    had to change gets a hash of itself appended, so that ids sanitising alike ('a/b', 'a_b') stay apart."""
     name = _SAFE.sub("_", scenario_id).strip("._")[:120]
-    return name or fallback
+    if name == scenario_id:
+        return name
+    digest = hashlib.sha1(scenario_id.encode("utf-8", "surrogatepass")).hexdigest()[:10]
+    return f"{name or fallback}-{digest}"
 
 
 def map_arrays(scenario: Scenario) -> dict[str, np.ndarray]:
@@ -116,10 +121,11 @@ def write_atomically(final: Path, fill: Callable[[Path], None]) -> None:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
-def is_complete(folder: Path) -> bool:
-    """A finished bundle of this format version (folders only appear complete, by rename)."""
+def is_complete(folder: Path, scenario_id: str) -> bool:
+    """A finished bundle of this format version of that scenario (folders only appear complete, by rename)."""
     try:
         manifest = json.loads((folder / MANIFEST).read_text())
     except (OSError, ValueError):
         return False
-    return manifest.get("format") == FORMAT_NAME and manifest.get("version") == FORMAT_VERSION
+    return (manifest.get("format") == FORMAT_NAME and manifest.get("version") == FORMAT_VERSION
+            and manifest.get("scenario_id") == scenario_id)

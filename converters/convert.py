@@ -164,7 +164,7 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
     sid = scenario.scenario_id
     name = folder_name(sid, f"{Path(source).stem or 'scenario'}-{record}")
     final = out_root / name
-    if not force and is_complete(final):
+    if not force and is_complete(final, sid):
         return Outcome(source, record, "skipped", sid, name, "complete bundle exists (use --force to rebuild)")
     kinds = scenario.tracks.object_type
     if not np.any(kinds == ObjectType.VEHICLE):

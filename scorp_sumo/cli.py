@@ -33,8 +33,8 @@ def _cmd_inspect(args: argparse.Namespace) -> int:
     return 0 if read else 1
 
 
-def _add_inspect(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("inspect", help="summarise the scenarios of WOMD TFRecord files",
+def _add_inspect(sub: argparse._SubParsersAction, text: str) -> None:
+    p = sub.add_parser("inspect", help=text,
                        description="Print a readable summary per scenario: tracks by type, map features "
                                    "by kind, signals, time span, and decoding issues.")
     p.add_argument("files", nargs="+", type=Path, help="TFRecord files (or folders of them)")
@@ -80,13 +80,13 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     return 1 if bad else 0
 
 
-def _add_convert(sub: argparse._SubParsersAction) -> None:
+def _add_convert(sub: argparse._SubParsersAction, text: str) -> None:
     from converters.agents import AgentConfig
     from converters.convert import ConvertConfig
     from converters.routes import RouteConfig
     from converters.sumo_net import NetworkConfig
 
-    p = sub.add_parser("convert", help="convert WOMD scenarios into SUMO scenario bundles",
+    p = sub.add_parser("convert", help=text,
                        description="Convert every scenario of the given WOMD TFRecord files into a scenario "
                                    "bundle (SUMO net, routes, sumocfg, logged tracks, map, signals, report) "
                                    "under --out. Complete bundles are skipped unless --force; a failing "
@@ -105,32 +105,44 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_cmd_convert)
 
 
-def _add_pretrain(sub: argparse._SubParsersAction) -> None:
+def _add_pretrain(sub: argparse._SubParsersAction, text: str) -> None:
     from scorp_sumo.train.pretrain import add_pretrain_parser
 
-    add_pretrain_parser(sub)
+    add_pretrain_parser(sub, text)
 
 
-def _add_generate(sub: argparse._SubParsersAction) -> None:
+def _add_generate(sub: argparse._SubParsersAction, text: str) -> None:
     from scorp_sumo.train.generate import add_generate_parser
 
-    add_generate_parser(sub)
+    add_generate_parser(sub, text)
 
 
-SUBCOMMANDS: tuple[Callable[[argparse._SubParsersAction], None], ...] = (_add_inspect, _add_convert, _add_pretrain,
-                                                                         _add_generate)
+# name → (one line for `scorp --help`, what builds its parser; the heavy imports happen in there).
+SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], None]]] = {
+    "inspect": ("summarise the scenarios of WOMD TFRecord files", _add_inspect),
+    "convert": ("convert WOMD scenarios into SUMO scenario bundles", _add_convert),
+    "pretrain": ("imitation pre-training of the diffusion planner", _add_pretrain),
+    "generate": ("record demonstrations from plain SUMO scenarios as scenario bundles", _add_generate),
+}
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """Every subcommand's parser, or only ``command``'s with the others listed by name and help: so that
+    `scorp convert` never imports what `scorp pretrain` needs (torch)."""
     parser = argparse.ArgumentParser(prog="scorp", description="SCORP planning with SUMO co-simulation.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for add in SUBCOMMANDS:
-        add(sub)
+    for name, (text, add) in SUBCOMMANDS.items():
+        if command is None or name == command:
+            add(sub, text)
+        else:
+            sub.add_parser(name, help=text)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    command = next((a for a in argv if not a.startswith("-")), "")
+    args = build_parser(command if command in SUBCOMMANDS else "").parse_args(argv)
     try:
         return args.func(args)
     except (ConversionError, OSError) as err:

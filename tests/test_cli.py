@@ -2,9 +2,19 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 
 from scorp_sumo.cli import SUBCOMMANDS, build_parser, main
+
+
+def test_convert_does_not_import_torch() -> None:
+    """`scorp convert` starts without the planner's torch (seconds at every start)."""
+    code = "import sys; from scorp_sumo.cli import build_parser; build_parser('convert'); print('torch' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
 
 
 def test_every_subcommand_has_help(capsys: pytest.CaptureFixture[str]) -> None:

@@ -105,6 +105,31 @@ def test_routes_and_log_fidelity(converted: dict[str, Path], name: str) -> None:
     assert fidelity["offroad_pct_vs_sumo_lanes"] is not None
 
 
+@pytest.mark.parametrize("name", [*SYNTHETIC, "motion_data_one_scenario"])
+def test_network_fidelity_is_measured_both_ways(converted: dict[str, Path], name: str) -> None:
+    """Shape gaps WOMD → SUMO and SUMO → WOMD, lane lengths, topology from SUMO's own connections; thresholds
+    any converted record meets, and the worst length figure recomputed here from the bundle's own files."""
+    if name not in converted:
+        pytest.skip("real WOMD record absent")
+    import sumolib
+
+    network = _report(converted[name])["network"]
+    assert network["topology_pct"] >= 95.0 and network["exit_links_kept"] <= network["exit_links"]
+    assert network["shape_gap_m"]["p90"] <= 0.1 and network["shape_gap_m"]["max"] <= 1.0
+    assert network["shape_gap_back_m"]["p90"] <= 0.1
+    assert network["length_diff_m"]["p50"] <= 0.5
+    bundle = load_bundle(converted[name])
+    worst = network["length_worst_lanes"][0]
+    k = int(np.flatnonzero((bundle.map.kind == 0) & (bundle.map.feature_id == worst["lane"]))[0])
+    points = bundle.map.points[bundle.map.offsets[k]:bundle.map.offsets[k + 1], :2]
+    assert np.hypot(*np.diff(points, axis=0).T).sum() == pytest.approx(worst["womd_m"], abs=0.01)
+    net = sumolib.net.readNet(str(bundle.net), withInternal=True)
+    pieces = bundle.manifest["lane_to_sumo"][str(worst["lane"])]
+    if all(not e.startswith(":") for e, _ in pieces):  # normal lanes only: their lengths add up
+        carried = sum(net.getLane(f"{e}_{i}").getLength() for e, i in pieces)
+        assert carried >= worst["sumo_m"] - 0.01
+
+
 def test_lane_changer_gets_a_route(converted: dict[str, Path]) -> None:
     bundle = load_bundle(converted["highway_merge"])
     net_lanes = {}
@@ -174,6 +199,24 @@ def test_bad_scenarios_fail_alone_and_leave_nothing(tmp_path: Path, capsys: pyte
                                                                                                  "")])
     assert not (tmp_path / "x").exists()
     assert all((p / MANIFEST).is_file() for p in out.iterdir())
+
+
+def test_ids_that_sanitise_alike_get_their_own_folders(tmp_path: Path) -> None:
+    good = read_scenario(BUNDLED_WOMD / "t_junction.tfrecord")
+    src = tmp_path / "alike.tfrecord"
+    write_tfrecord(src, [encode_scenario(dataclasses.replace(good, scenario_id=i)) for i in ("a/b", "a_b", "a b")])
+    out = tmp_path / "out"
+    configs = Configs(convert=dataclasses.replace(Configs().convert, check_seconds=0))
+    outcomes = list(convert_all([src], out, configs))
+    assert [o.status for o in outcomes] == ["converted"] * 3
+    assert len({o.folder for o in outcomes}) == 3 and "a_b" in {o.folder for o in outcomes}
+    assert sorted(load_bundle(out / o.folder).scenario_id for o in outcomes) == ["a b", "a/b", "a_b"]
+    # A complete bundle of another scenario in a folder is not taken for this one: rerunning rebuilds it.
+    shutil.rmtree(out / "a_b")
+    shutil.copytree(out / next(o.folder for o in outcomes if o.scenario_id == "a/b"), out / "a_b")
+    again = {o.scenario_id: o.status for o in convert_all([src], out, configs)}
+    assert again == {"a/b": "skipped", "a_b": "converted", "a b": "skipped"}
+    assert load_bundle(out / "a_b").scenario_id == "a_b"
 
 
 def test_failure_mid_way_leaves_no_half_bundle(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:

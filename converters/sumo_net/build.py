@@ -17,7 +17,9 @@ from converters.sumo_net.fidelity import (
     built_connections,
     gap_figures,
     lane_shapes,
+    length_figures,
     read_net,
+    reverse_gaps,
     shape_gaps,
     topology_figures,
 )
@@ -127,7 +129,7 @@ def _build(scenario: Scenario, sid: str, work: Path, out_dir: Path, config: Netw
     for lid, places in lane_to_sumo.items():
         for place in places:
             sumo_to_lane.setdefault(place, lid)
-    report = _report(plan, net, built, gaps, links, conv.warnings, load, seconds)
+    report = _report(plan, net, built, carriers, gaps, links, conv.warnings, load, seconds)
     final_net = out_dir / net_path.name
     (work / "report.json").write_text(json.dumps(report, indent=1))
     return NetworkResult(final_net, lane_to_sumo, sumo_to_lane, links, sizes, major, report)
@@ -138,7 +140,7 @@ def _split_lane_id(lane_id: str) -> tuple[str, int]:
     return edge, int(index)
 
 
-def _report(plan: NetPlan, net, built, gaps, links, netconvert_warnings, load, seconds) -> dict:
+def _report(plan: NetPlan, net, built, carriers, gaps, links, netconvert_warnings, load, seconds) -> dict:
     lanes_in = len(plan.graph.polylines) + len(plan.graph.dropped_lanes)
     tls_lanes_unmapped = sorted(set(plan.signal_lanes) - set(links))
     return {
@@ -147,8 +149,10 @@ def _report(plan: NetPlan, net, built, gaps, links, netconvert_warnings, load, s
         "dropped_lanes": {str(k): v for k, v in sorted(plan.dropped_lanes.items())},
         "dropped_lanes_pct": round(100.0 * len(plan.dropped_lanes) / lanes_in, 3) if lanes_in else 0.0,
         "dropped_links": [{"lane": a, "exit": b, "reason": why} for a, b, why in plan.dropped_links],
-        **topology_figures(plan, built),
-        **gap_figures(gaps, len(set(plan.graph.polylines) - set(plan.dropped_lanes))),
+        **topology_figures(plan, net, carriers),
+        **gap_figures(gaps, len(set(plan.graph.polylines) - set(plan.dropped_lanes)),
+                      reverse_gaps(plan, net, carriers)),
+        **length_figures(plan, net, carriers),
         "intersection_lanes": len(plan.intersection_lanes),
         "crossings_outside_junctions": plan.crossings_outside_junctions,
         "neighbour_sets_left_as_one_lane_edges": plan.ungrouped_neighbour_sets,

@@ -54,10 +54,12 @@ def _via_chain(net: sumolib.net.Net, first: str) -> tuple[str, ...]:
     return tuple(chain)
 
 
-def topology_figures(plan: NetPlan, built: list[BuiltConnection]) -> dict:
-    """Share of WOMD exit links between kept lanes that SUMO holds as lane-to-lane connections."""
+def topology_figures(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list[str]]) -> dict:
+    """Share of WOMD exit links between kept lanes that the built net holds, read from SUMO's own connections
+    (not from what the builder planned): link a → b is there when a's last SUMO lane leads to b's first,
+    directly or through junction-internal lanes, or when both lie on one SUMO lane."""
     kept = {(a, b) for a, b in plan.graph.exit_links if a not in plan.dropped_lanes and b not in plan.dropped_lanes}
-    realised = {link for b in built for link in b.spec.links} & kept
+    realised = {(a, b) for a, b in kept if _leads(net, carriers.get(a, []), set(carriers.get(b, [])))}
     missing = sorted(kept - realised)
     return {
         "exit_links": len(kept),
@@ -65,6 +67,66 @@ def topology_figures(plan: NetPlan, built: list[BuiltConnection]) -> dict:
         "topology_pct": round(100.0 * len(realised) / len(kept), 3) if kept else 100.0,
         "links_missing": [list(m) for m in missing[:50]],
     }
+
+
+def _leads(net: sumolib.net.Net, lanes_a: list[str], lanes_b: set[str]) -> bool:
+    """Some SUMO connection chain (at most four internal lanes) takes the last of ``lanes_a`` to one of ``lanes_b``."""
+    if not lanes_a or not lanes_b:
+        return False
+    if lanes_a[-1] in lanes_b:
+        return True
+    frontier = [lanes_a[-1]]
+    for _ in range(5):
+        following = []
+        for lane_id in frontier:
+            for con in net.getLane(lane_id).getOutgoing():
+                nxt = con.getViaLaneID() or con.getToLane().getID()
+                if nxt in lanes_b or con.getToLane().getID() in lanes_b:
+                    return True
+                if nxt.startswith(":"):
+                    following.append(nxt)
+        frontier = following
+    return False
+
+
+def length_figures(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list[str]]) -> dict:
+    """SUMO lane length against WOMD lane length, per WOMD lane (a SUMO lane carrying several WOMD lanes shares
+    its length among them): p50/p90/max of the absolute difference and the lanes that changed most."""
+    share: dict[str, int] = {}
+    for lanes in carriers.values():
+        for lane_id in set(lanes):
+            share[lane_id] = share.get(lane_id, 0) + 1
+    rows = []
+    for lid, lanes in carriers.items():
+        womd = float(np.hypot(*np.diff(plan.graph.polylines[lid][:, :2], axis=0).T).sum())
+        sumo = sum(net.getLane(i).getLength() / share[i] for i in set(lanes))
+        rows.append((abs(sumo - womd), lid, womd, sumo))
+    if not rows:
+        return {"length_diff_m": None}
+    diff = np.array([r[0] for r in rows])
+    return {
+        "length_diff_m": {"p50": round(float(np.percentile(diff, 50)), 3),
+                          "p90": round(float(np.percentile(diff, 90)), 3), "max": round(float(diff.max()), 3)},
+        "length_worst_lanes": [{"lane": lid, "womd_m": round(w, 2), "sumo_m": round(m, 2)}
+                               for _, lid, w, m in sorted(rows, reverse=True)[:5]],
+    }
+
+
+def reverse_gaps(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list[str]]) -> dict[str, np.ndarray]:
+    """SUMO lane → (P,) distance of each of its shape points to the WOMD centrelines it carries (the other way
+    round from `shape_gaps`: a SUMO lane that runs past or beside its WOMD lane shows here)."""
+    carried: dict[str, list[int]] = {}
+    for lid, lanes in carriers.items():
+        for lane_id in lanes:
+            carried.setdefault(lane_id, []).append(lid)
+    out = {}
+    for lane_id, lids in carried.items():
+        lines = [shapely.LineString(plan.graph.polylines[lid][:, :2]) for lid in lids
+                 if len(plan.graph.polylines[lid]) > 1]
+        shape = net.getLane(lane_id).getShape()
+        if lines and len(shape) > 1:
+            out[lane_id] = shapely.distance(shapely.points(np.asarray(shape)[:, :2]), shapely.MultiLineString(lines))
+    return out
 
 
 def lane_shapes(plan: NetPlan, net: sumolib.net.Net, built: list[BuiltConnection]) -> dict[int, list[str]]:
@@ -98,16 +160,24 @@ def shape_gaps(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list[str
     return gaps
 
 
-def gap_figures(gaps: dict[int, np.ndarray], lanes_total: int) -> dict:
-    """p50/p90/max of all point gaps (metres) and the lanes with the largest ones."""
+def gap_figures(gaps: dict[int, np.ndarray], lanes_total: int, reverse: dict[str, np.ndarray]) -> dict:
+    """p50/p90/max of all point gaps (metres) both ways, WOMD points to their SUMO lanes and SUMO lane points
+    to their WOMD lanes, and the lanes with the largest ones."""
     if not gaps:
         return {"shape_gap_m": None, "lanes_measured": 0}
-    allg = np.concatenate(list(gaps.values()))
+
+    def spread(values: list[np.ndarray]) -> dict:
+        allg = np.concatenate(values)
+        return {"p50": round(float(np.percentile(allg, 50)), 4), "p90": round(float(np.percentile(allg, 90)), 4),
+                "max": round(float(allg.max()), 4)}
+
     worst = sorted(((float(g.max()), lid) for lid, g in gaps.items()), reverse=True)[:5]
+    worst_back = sorted(((float(g.max()), lane) for lane, g in reverse.items()), reverse=True)[:5]
     return {
-        "shape_gap_m": {"p50": round(float(np.percentile(allg, 50)), 4),
-                        "p90": round(float(np.percentile(allg, 90)), 4), "max": round(float(allg.max()), 4)},
+        "shape_gap_m": spread(list(gaps.values())),
         "lanes_measured": len(gaps),
         "lanes_unmeasured": lanes_total - len(gaps),
         "worst_lanes": [{"lane": lid, "max_gap_m": round(g, 3)} for g, lid in worst],
+        "shape_gap_back_m": spread(list(reverse.values())) if reverse else None,
+        "worst_sumo_lanes": [{"sumo_lane": lane, "max_gap_m": round(g, 3)} for g, lane in worst_back],
     }

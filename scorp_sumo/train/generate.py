@@ -363,8 +363,8 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     return 0 if names else 1
 
 
-def add_generate_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("generate", help="record demonstrations from plain SUMO scenarios as scenario bundles",
+def add_generate_parser(sub: argparse._SubParsersAction, text: str) -> None:
+    p = sub.add_parser("generate", help=text,
                        description="Let SUMO drive .sumocfg scenarios with varied demand (--scales) and seeds and "
                                    "record 9.1 s windows of all vehicles as scenario bundles under --out (the "
                                    "format of `scorp convert`; CoSim replays them from the current step).")

@@ -320,8 +320,8 @@ def _cmd_pretrain(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_pretrain_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("pretrain", help="imitation pre-training of the diffusion planner",
+def add_pretrain_parser(sub: argparse._SubParsersAction, text: str) -> None:
+    p = sub.add_parser("pretrain", help=text,
                        description="Pre-train the planner by imitation (the paper's Algorithm 1) on scenario "
                                    "bundles (--data) or synthetic scenes; writes last.pt and log.csv under --out. "
                                    "--resume continues a run exactly.")
