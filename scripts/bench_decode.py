@@ -4,6 +4,8 @@
 
 Defaults to the real record in ../shared/womd/. The file is copied N times into one temporary
 shard so that the streaming reader, not a warm single record, is measured. Single process.
+Typed conversion (parsed proto → typed Scenario) is also given as a multiple of the protobuf parse
+of the same records, both timed in this run (target: at most 3x).
 """
 
 from __future__ import annotations
@@ -42,13 +44,16 @@ def main() -> None:
         mb = shard.stat().st_size / 1e6
         framing = _best(lambda: sum(1 for _ in TFRecordFile(shard)))
         parse = _best(lambda: [pb.Scenario.FromString(r) for r in TFRecordFile(shard)])
+        parse_only = _best(lambda: [pb.Scenario.FromString(r) for r in records * args.repeat])
         protos = [pb.Scenario.FromString(r) for r in records]
         typing = _best(lambda: [_from_proto(p, "bench", 0) for p in protos * args.repeat])
         total = _best(lambda: sum(1 for _ in iter_scenarios(shard)))
     print(f"file: {args.file} ({n} scenarios, {mb:.1f} MB in the shard)")
     print(f"framing + both CRCs : {mb / framing:8.1f} MB/s")
     print(f"  + protobuf parse   : {mb / parse:8.1f} MB/s")
-    print(f"typed conversion    : {typing / n * 1e3:8.2f} ms/scenario")
+    print(f"protobuf parse only : {parse_only / n * 1e3:8.2f} ms/scenario")
+    print(f"typed conversion    : {typing / n * 1e3:8.2f} ms/scenario "
+          f"({typing / parse_only:.1f}x the protobuf parse of the same records; target <= 3x)")
     print(f"end to end          : {mb / total:8.1f} MB/s, {n / total:6.1f} scenarios/s "
           f"({total / n * 1e3:.1f} ms/scenario; target >= 20 scenarios/s on one core)")
 

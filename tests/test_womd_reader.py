@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import converters.womd.decode as decode
 from converters.errors import RecordError
 from converters.womd import (
     TFRecordFile,
@@ -21,11 +22,13 @@ from converters.womd import (
     scan_scenarios,
     write_tfrecord,
 )
+from converters.womd.proto import scenario_pb2 as pb
 from converters.womd.tfrecord import masked_crc32c
 from converters.womd.types import Scenario, Tracks
 from scorp_sumo.cli import main
 
 import wire
+from conftest import BUNDLED_WOMD
 from scenarios import tiny_scenario
 
 FEATURE_KINDS = {3: "lane", 4: "road_line", 5: "road_edge", 7: "stop_sign", 8: "crosswalk", 9: "speed_bump",
@@ -110,6 +113,167 @@ def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
         assert again.lanes[lid].left_neighbors == lane.left_neighbors
     np.testing.assert_array_equal(again.signals.states, scenario.signals.states)
     assert encode_scenario(again) == encode_scenario(scenario)
+
+
+# --- bulk wire readers against the field-by-field path ----------------------------------------------
+
+BULK_READERS = ("_state_table", "_polylines", "_lane_link_table")
+FIELD_BY_FIELD = ("_state_rows", "_points", "_lane_links")
+
+
+def assert_identical(a, b, where: str = "scenario") -> None:
+    """Equal values, types, dtypes and shapes all the way down, `issues` included."""
+    assert type(a) is type(b), where
+    if dataclasses.is_dataclass(a):
+        for f in dataclasses.fields(a):
+            assert_identical(getattr(a, f.name), getattr(b, f.name), f"{where}.{f.name}")
+    elif isinstance(a, np.ndarray):
+        assert (a.dtype, a.shape) == (b.dtype, b.shape), where
+        assert np.array_equal(a, b, equal_nan=a.dtype.kind == "f"), where
+    elif isinstance(a, dict | tuple | list):
+        assert len(a) == len(b), where
+        if isinstance(a, dict):
+            assert list(a) == list(b), where
+            a, b = list(a.values()), list(b.values())
+        for k, (x, y) in enumerate(zip(a, b, strict=True)):
+            assert_identical(x, y, f"{where}[{k}]")
+    else:
+        assert a == b, f"{where}: {a!r} != {b!r}"
+
+
+def counted(name: str, calls: Counter[str]):
+    original = getattr(decode, name)
+
+    def reader(*args):
+        calls[name] += 1
+        return original(*args)
+    return reader
+
+
+def decode_both(data: bytes, monkeypatch: pytest.MonkeyPatch) -> tuple[Scenario, Scenario, Counter[str]]:
+    """(decoded as usual, decoded field by field only, field-by-field calls made by the usual decode)."""
+    calls: Counter[str] = Counter()
+    with monkeypatch.context() as m:
+        for name in FIELD_BY_FIELD:
+            m.setattr(decode, name, counted(name, calls))
+        fast = decode_scenario(data)
+    with monkeypatch.context() as m:
+        for name in BULK_READERS:
+            m.setattr(decode, name, lambda *a: None)
+        slow = decode_scenario(data)
+    return fast, slow, calls
+
+
+@pytest.mark.parametrize("path", sorted(BUNDLED_WOMD.glob("*.tfrecord")), ids=lambda p: p.stem)
+def test_bulk_readers_match_field_by_field_on_bundled_records(path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    for data in TFRecordFile(path):
+        fast, slow, calls = decode_both(data, monkeypatch)
+        assert not calls, "the bulk readers should read these records themselves"
+        assert_identical(fast, slow)
+
+
+def test_bulk_readers_match_field_by_field_on_real_record(real_record: Path,
+                                                          monkeypatch: pytest.MonkeyPatch) -> None:
+    fast, slow, calls = decode_both(TFRecordFile(real_record).read(0), monkeypatch)
+    assert not calls
+    assert_identical(fast, slow)
+
+
+def four_way() -> pb.Scenario:
+    return pb.Scenario.FromString(TFRecordFile(BUNDLED_WOMD / "four_way.tfrecord").read(0))
+
+
+def lanes_with(proto: pb.Scenario, field: str) -> list[pb.LaneCenter]:
+    return [f.lane for f in proto.map_features if f.HasField("lane") and len(getattr(f.lane, field))]
+
+
+def clear_some_state_fields(proto: pb.Scenario) -> None:
+    """Several state layouts side by side, an empty state among them."""
+    for k, state in enumerate(proto.tracks[0].states):
+        state.ClearField(("height", "valid", "center_x", "velocity_y")[k % 4])
+    proto.tracks[1].states[3].Clear()
+
+
+def negative_and_wide_lane_links(proto: pb.Scenario) -> None:
+    segment = lanes_with(proto, "left_boundaries")[0].left_boundaries[0]
+    segment.lane_start_index, segment.boundary_feature_id = -3, 2**40
+    neighbor = lanes_with(proto, "left_neighbors")[0].left_neighbors[0]
+    neighbor.self_end_index, neighbor.boundaries[0].lane_end_index = -1, 70000
+
+
+def unknown_field_in_a_state(proto: pb.Scenario) -> None:
+    proto.tracks[2].states[5].MergeFromString(wire.key(15, 0) + wire.encode_varint(7))
+
+
+def unknown_boundary_type(proto: pb.Scenario) -> None:
+    # An unknown closed-enum value stays behind as an unknown field with the field's own key.
+    segment = lanes_with(proto, "left_boundaries")[0].left_boundaries[0]
+    segment.ClearField("boundary_type")
+    segment.MergeFromString(wire.key(4, 0) + wire.encode_varint(99))
+
+
+def unknown_boundary_type_beside_a_known_one(proto: pb.Scenario) -> None:
+    neighbor = lanes_with(proto, "left_neighbors")[0].left_neighbors[0]
+    neighbor.boundaries[0].MergeFromString(wire.key(4, 0) + wire.encode_varint(99))
+
+
+def segment_hidden_in_a_nested_segment(proto: pb.Scenario) -> None:
+    # An unknown field with the key of LaneNeighbor.boundaries, holding what reads as one more segment.
+    hidden = wire.length_delimited(6, b"".join(wire.key(n, 0) + wire.encode_varint(n) for n in range(1, 5)))
+    lanes_with(proto, "left_neighbors")[0].left_neighbors[0].boundaries[0].MergeFromString(hidden)
+
+
+def unset_neighbor_field(proto: pb.Scenario) -> None:
+    lanes_with(proto, "right_neighbors")[-1].right_neighbors[0].ClearField("neighbor_start_index")
+
+
+def point_without_z(proto: pb.Scenario) -> None:
+    lanes_with(proto, "polyline")[4].polyline[2].ClearField("z")
+
+
+def unknown_field_in_a_point(proto: pb.Scenario) -> None:
+    lanes_with(proto, "polyline")[1].polyline[0].MergeFromString(wire.key(9, 0) + wire.encode_varint(1))
+
+
+@pytest.mark.parametrize("edit, bulk", [pytest.param(edit, bulk, id=edit.__name__) for edit, bulk in [
+    (clear_some_state_fields, True),
+    (negative_and_wide_lane_links, True),
+    (unknown_field_in_a_state, False),
+    (unknown_boundary_type, False),
+    (unknown_boundary_type_beside_a_known_one, False),
+    (segment_hidden_in_a_nested_segment, False),
+    (unset_neighbor_field, False),
+    (point_without_z, False),
+    (unknown_field_in_a_point, False),
+]])
+def test_bulk_readers_on_unusual_encodings(edit, bulk: bool, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Layouts the bulk readers read (``bulk``) or must leave to the field-by-field path: the same result."""
+    proto = four_way()
+    edit(proto)
+    fast, slow, calls = decode_both(proto.SerializeToString(), monkeypatch)
+    assert bool(calls) is not bulk
+    assert_identical(fast, slow)
+
+
+def test_lane_reported_twice_in_a_step_keeps_the_last_report() -> None:
+    proto = pb.Scenario.FromString(encode_scenario(tiny_scenario()))
+    proto.dynamic_map_states[3].lane_states.add(lane=1, state=4, stop_point=pb.MapPoint(x=1, y=2, z=3))
+    proto.dynamic_map_states[3].lane_states.add(lane=2, state=5)
+    proto.dynamic_map_states[3].lane_states.add(lane=1, state=6, stop_point=pb.MapPoint(x=7, y=8, z=9))
+    proto.dynamic_map_states[5].lane_states.add(lane=2, state=1)
+    signals = decode_scenario(proto.SerializeToString()).signals
+    assert signals.lane_ids.tolist() == [1, 2]
+    assert signals.states[3].tolist() == [6, 5] and signals.states[5].tolist() == [0, 1]
+    assert np.flatnonzero(signals.observed.any(axis=1)).tolist() == [3, 5]
+    assert signals.stop_points.tolist() == [[1, 2, 3], [0, 0, 0]]
+
+
+def test_tracks_never_or_once_valid_have_no_validity_gaps() -> None:
+    s = tiny_scenario()
+    for valid in (np.zeros_like(s.tracks.valid), np.arange(s.num_steps)[None] == 40):
+        issues = decode_scenario(encode_scenario(dataclasses.replace(
+            s, tracks=dataclasses.replace(s.tracks, valid=valid)))).issues
+        assert not [msg for msg in issues if "validity gaps" in msg]
 
 
 # --- framing ------------------------------------------------------------------------------------
