@@ -1,6 +1,6 @@
 """Co-simulation overheads, each measured side by side with bare libsumo doing the same work.
 
-    python scripts/bench_cosim.py [SCENARIO] [--cavs 8] [--steps 200]
+    python scripts/bench_cosim.py [SCENARIO] [--cavs 8] [--steps 200] [--background sumo]
 
 SCENARIO is a bundle folder or a .sumocfg (default: the bundled grid_actuated scenario, with random
 flows, sigma > 0, actuated lights and persons).
@@ -13,7 +13,10 @@ flows, sigma > 0, actuated lights and persons).
     the figure printed is how far two loads of the same candidate drift apart) (target: at most 1.2x),
     and against the same steps with no restore at all (a floor no branching can reach). Then the
     candidates spread over 2 cores against one (target: at least 1.7x faster);
-(c) episode throughput with 1 and 2 worker processes (target: 1.7x on 2 cores).
+(c) episode throughput with 1 and 2 worker processes (target: 1.7x on 2 cores);
+(d) for a converted bundle, the closed loop in each background mode: what following the log costs SUMO.
+(a)-(c) run the bundle's background as SUMO's drivers (--background sumo), as the bare loops do; the
+other modes add work of their own, which (d) measures.
 The co-simulation does not load torch; --torch loads it first, as a process that also runs the planner
 has it (forking such a process costs about twice as much).
 """
@@ -22,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import math
 import os
 import tempfile
@@ -31,6 +35,7 @@ from pathlib import Path
 import libsumo
 import numpy as np
 
+from scorp_sumo.sim.background import BACKGROUNDS
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.poses import heading_to_sumo_angle, to_sumo
 from scorp_sumo.sim.workers import Job, WorkerPool
@@ -47,13 +52,9 @@ def constant_velocity(state: np.ndarray, steps: int, dt: float = 0.1) -> np.ndar
     return np.stack([x, y, np.repeat(state[:, None, 2], steps, 1), np.repeat(state[:, None, 3], steps, 1)], -1)
 
 
-def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], log: tuple[dict, list]
-              ) -> list[tuple]:
-    """What a hand-written libsumo loop does per step: set the logged signals, move the log's replayed agents
-    and the CAVs, step, read every vehicle and every person on foot."""
-    signals, replayed = log
-    for tls, state in signals.items():
-        libsumo.trafficlight.setRedYellowGreenState(tls, state)
+def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], replayed: list[tuple]) -> list[tuple]:
+    """What a hand-written libsumo loop does per step: move the log's replayed agents and the CAVs, step, read
+    every vehicle and every person on foot."""
     present = set(libsumo.vehicle.getIDList()) if replayed else set()
     for vid, x, y, angle in replayed:
         if vid in present:
@@ -70,31 +71,24 @@ def bare_step(cavs: tuple[str, ...], poses: np.ndarray, lengths: list[float], lo
               for p in person.getIDList() if not person.getVehicle(p))]
 
 
-def logged(sim: CoSim) -> tuple[dict[str, str], list[tuple]]:
-    """What a bundle's log sets now (nothing for plain SUMO scenarios): the traffic-light states, and the front
-    pose (x, y, SUMO angle) of each replayed agent (pedestrians, cyclists, parked and unroutable vehicles)."""
+def logged(sim: CoSim) -> list[tuple]:
+    """The front pose (x, y, SUMO angle) the log gives each replayed agent (pedestrians, cyclists, parked and
+    unroutable vehicles) now; none for plain SUMO scenarios. (A bundle's signals are its sumocfg's program.)"""
     bundle, k = sim.source.bundle, sim.step_index
     if bundle is None or k + 1 >= bundle.num_steps:
-        return {}, []
+        return []
     t = bundle.tracks
     index = np.concatenate([t.where("replay"), t.where("parked")])
     index = index[t.valid[index, k + 1]]
     fx, fy, angle = to_sumo(t.x[index, k + 1], t.y[index, k + 1], t.heading[index, k + 1], t.length[index, k + 1])
-    signals = {tls: str(bundle.signals.tls_states[k, j]) for j, tls in enumerate(bundle.signals.tls_ids)}
-    return signals, [(f"log{int(t.ids[i])}", *p) for i, *p in zip(index, fx.tolist(), fy.tolist(), angle.tolist(),
-                                                                   strict=True)]
+    return [(f"log{int(t.ids[i])}", *p) for i, *p in zip(index, fx.tolist(), fy.tolist(), angle.tolist(), strict=True)]
 
 
 def bench_stepping(sim: CoSim, steps: int, rounds: int = 5) -> tuple[float, float]:
     """Best of ``rounds`` alternating runs of each loop (the machine is shared: the minimum is the cost)."""
     ours, bare = [], []
     for _ in range(rounds):
-        sim.reset()
-        plan = constant_velocity(sim.cav_states()[0], steps)
-        t0 = time.perf_counter()
-        for t in range(0, steps, 10):  # the closed loop executes T_a = 10 steps per plan
-            sim.execute(plan[:, t:t + 10])
-        ours.append((time.perf_counter() - t0) / steps)
+        ours.append(closed_loop(sim, steps))
         sim.reset()
         cavs = sim.cav_ids
         lengths = [libsumo.vehicle.getLength(v) for v in cavs]
@@ -199,6 +193,31 @@ def episode(sim: CoSim, job: Job) -> float:
     return sim.time
 
 
+def closed_loop(sim: CoSim, steps: int) -> float:
+    """Seconds per step of one closed loop from a fresh reset (it executes T_a = 10 steps per plan)."""
+    sim.reset()
+    plan = constant_velocity(sim.cav_states()[0], steps)
+    t0 = time.perf_counter()
+    for t in range(0, steps, 10):
+        sim.execute(plan[:, t:t + 10])
+    return (time.perf_counter() - t0) / steps
+
+
+def bench_backgrounds(scenario: str, config: SimConfig, steps: int, rounds: int = 3) -> dict[str, float]:
+    """Closed-loop cost per step of each background mode of a bundle, best of ``rounds`` alternating runs."""
+    sims = {mode: CoSim(ScenarioSource.open(scenario), dataclasses.replace(config, background=mode))
+            for mode in BACKGROUNDS}
+    try:
+        times: dict[str, list[float]] = {mode: [] for mode in BACKGROUNDS}
+        for _ in range(rounds):
+            for mode, sim in sims.items():
+                times[mode].append(closed_loop(sim, steps))
+        return {mode: min(t) for mode, t in times.items()}
+    finally:
+        for sim in sims.values():
+            sim.close()
+
+
 def bench_workers(scenario: str, config: SimConfig, episodes: int) -> dict[int, float]:
     rates = {}
     for n in (1, 2):
@@ -218,10 +237,12 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=200)
     parser.add_argument("--episodes", type=int, default=12)
     parser.add_argument("--torch", action="store_true", help="load torch first, as a planner's process has it")
+    parser.add_argument("--background", choices=BACKGROUNDS, default="sumo",
+                        help="background mode of a bundle in (a)-(c); the bare loops drive it as SUMO does")
     args = parser.parse_args()
     if args.torch:
         import torch  # noqa: F401  (only its weight in this process matters here)
-    config = SimConfig(cav_selection="nearest", num_cavs=args.cavs, start_time=60.0)
+    config = SimConfig(cav_selection="nearest", num_cavs=args.cavs, start_time=60.0, background=args.background)
     with CoSim(ScenarioSource.open(args.scenario), config) as sim:
         sim.reset()
         print(f"scenario {sim.source.name}: {len(sim.cav_ids)} CAVs, {len(libsumo.vehicle.getIDList())} vehicles, "
@@ -239,6 +260,11 @@ def main() -> None:
     rates = bench_workers(args.scenario, config, args.episodes)
     print(f"(c) throughput : {rates[1]:.2f} episodes/s with 1 worker, {rates[2]:.2f} with 2, "
           f"speed-up {rates[2] / rates[1]:.2f}x (target >= 1.7x on 2 cores)")
+    if ScenarioSource.open(args.scenario).bundle is not None:
+        cost = bench_backgrounds(args.scenario, config, 70)
+        print("(d) background modes, closed loop: " + ", ".join(f"{m} {c * 1e3:.3f} ms/step" for m, c in cost.items())
+              + f"; log costs {cost['log'] / cost['sumo']:.2f}x sumo (SUMO's work: junction foes it ignores, "
+              "vehicles that move as logged)")
 
 
 if __name__ == "__main__":

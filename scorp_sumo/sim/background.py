@@ -42,6 +42,7 @@ _LANE_REACH_M = 2.0  # a logged position counts on a lane whose centre line is t
 _NO_LIMIT = 10.0  # speed factor of a log-guided vehicle
 # Car following of a log-guided vehicle: short headways and strong acceleration and braking, as in logs.
 _LOG_TAU_S, _LOG_ACCEL, _LOG_DECEL = 0.5, 10.0, 7.5
+_NEAR_JUNCTION_M = 5.0  # a replayed agent logged this close to a junction's shape can meet vehicles crossing it
 _SMOOTH_STEPS = 5  # logged positions jitter by decimetres a step: the speed cap is their 0.5 s mean rate
 
 
@@ -70,7 +71,8 @@ class LogGuidance:
         self.lane_edge, self.lane_index = _logged_lanes(net, self.front, self.unit, self.valid)
         # At junctions the log settled who went first among the logged agents (the replayed ones too: a
         # pedestrian SUMO counts on a junction lane would block every crossing lane); the CAVs are not ignored.
-        self._ignore = " ".join([*self.ids, *replayed])
+        # SUMO reads the list at every foe check, so each vehicle lists only the agents its junctions can meet.
+        self._ignore = _junction_foes(bundle, net, rows, replayed)
         self.reset()
 
     def reset(self) -> None:
@@ -117,7 +119,7 @@ class LogGuidance:
             return
         veh.setSpeedMode(vid, _LOG_SPEED_MODE)
         veh.setLaneChangeMode(vid, _LOG_LANE_MODE)
-        veh.setParameter(vid, "junctionModel.ignoreIDs", self._ignore)
+        veh.setParameter(vid, "junctionModel.ignoreIDs", self._ignore.get(vid, ""))
         # The log is its speed profile: SUMO's speed limits (curve speeds on junction lanes) must not cap it.
         # Its car following must let it keep to the log: the log's headways (tau), accelerations and braking.
         veh.setTau(vid, _LOG_TAU_S)
@@ -145,6 +147,31 @@ class LogGuidance:
             libsumo.vehicle.setSpeedFactor(vid, self._factor[vid])
             libsumo.vehicle.setSpeedMode(vid, _DEFAULT_SPEED_MODE)
             libsumo.vehicle.setLaneChangeMode(vid, _DEFAULT_LANE_MODE)
+
+
+def _junction_foes(bundle: Bundle, net: sumolib.net.Net, routed_rows: np.ndarray, replayed: tuple[str, ...]
+                   ) -> dict[str, str]:
+    """Per routed vehicle, the space-separated ids of the other logged agents that can meet it at a junction: the
+    routed ones whose route shares one of its route's nodes, the replayed ones logged near one of them."""
+    t = bundle.tracks
+    nodes: dict[str, set[str]] = {}
+    for vehicle, route in sumolib.xml.parse_fast_nested(str(bundle.routes), "vehicle", ["id"], "route", ["edges"]):
+        edges = [net.getEdge(e) for e in route.edges.split() if net.hasEdge(e)]
+        nodes[vehicle.id] = {n.getID() for e in edges for n in (e.getFromNode(), e.getToNode())}
+    junctions = [node for node in net.getNodes() if node.getType() != "dead_end"]
+    if replayed and junctions:
+        areas = [shapely.Polygon(node.getShape()) if len(node.getShape()) >= 3 else shapely.Point(node.getCoord())
+                 for node in junctions]
+        tree = shapely.STRtree([shapely.buffer(a, _NEAR_JUNCTION_M) for a in areas])
+        by_id = {f"log{int(t.ids[i])}": i for i in range(len(t.ids))}
+        for vid in replayed:
+            i = by_id[vid]
+            points = shapely.points(np.stack([t.x[i], t.y[i]], axis=-1)[t.valid[i]])
+            nodes[vid] = {junctions[n].getID() for n in np.unique(tree.query(points)[1])}
+    routed = [str(t.sumo_id[i]) for i in routed_rows]
+    return {vid: " ".join(other for other in (*routed, *replayed)
+                          if other != vid and nodes.get(other, set()) & nodes.get(vid, set()))
+            for vid in routed}
 
 
 def _smoothed_speed(front: np.ndarray, valid: np.ndarray, dt: float, fallback: np.ndarray) -> np.ndarray:
