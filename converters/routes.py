@@ -72,6 +72,8 @@ _NOSE_OVER_STOP_LINE_M = 3.0
 # this close to that lane's connection through the junction.
 _INSIDE_JUNCTION_M = 100.0
 _ENTRY_M = 3.0
+_TAIL_STEPS = 50  # a log ending inside a junction: its last 5 s at most decide the turn it takes
+_EXIT_ALONG_M = 20.0  # ... compared with each connection and the first metres of the lane it leads to
 
 
 class RouteError(ValueError):
@@ -180,24 +182,60 @@ def _on_edges(edges: list, front: tuple[float, float]) -> bool:
 
 def _entry_edge(first, front: tuple[float, float]):
     """The edge a vehicle came from when its front lies inside the junction before route edge ``first``: the
-    incoming edge whose connection into ``first`` passes within `_ENTRY_M` of it (connections drawn as the
-    quadratic curve the two lanes' directions span); None when the front is on ``first`` or none passes near."""
+    incoming edge whose connection into ``first`` passes within `_ENTRY_M` of it; None when the front is on
+    ``first`` or none passes near."""
     best, best_d = None, _ENTRY_M
     point = shapely.Point(front)
     if _on_edges([first], front):
         return None  # on it already
     for edge, connections in first.getIncoming().items():
         for con in connections:
-            a, b = con.getFromLane().getShape(), con.getToLane().getShape()
-            p0, p1, p2 = np.array(a[-1][:2]), np.array(b[0][:2]), np.array(b[1][:2]) if len(b) > 1 else None
-            d0 = p0 - np.array(a[-2][:2]) if len(a) > 1 else np.zeros(2)
-            control = _corner(p0, d0, p1, p1 - p2 if p2 is not None else np.zeros(2))
-            u = np.linspace(0.0, 1.0, 17)[:, None]
-            curve = (1 - u) ** 2 * p0 + 2 * (1 - u) * u * control + u ** 2 * p1
-            d = shapely.distance(shapely.LineString(curve), point)
+            d = shapely.distance(_connection_curve(con, 0.0), point)
             if d < best_d:
                 best, best_d = edge, d
     return best
+
+
+def _exit_edge(last, fronts: list[tuple[float, float]], vclass: str = "passenger"):
+    """The edge a vehicle turns into when its log ends inside the junction after route edge ``last``: the
+    outgoing edge whose connection passes nearest to those logged fronts (mean within `_ENTRY_M`), else None."""
+    points = shapely.points(np.asarray(fronts))
+    best, best_d = None, _ENTRY_M
+    for edge, connections in last.getOutgoing().items():
+        if not edge.allows(vclass):
+            continue
+        for con in connections:
+            d = float(shapely.distance(_connection_curve(con, _EXIT_ALONG_M), points).mean())
+            if d < best_d:
+                best, best_d = edge, d
+    return best
+
+
+def _past_end(t, i: int, steps: np.ndarray, last) -> list[tuple[float, float]]:
+    """The fronts logged after the vehicle left route edge ``last`` through its end, up to `_TAIL_STEPS`."""
+    out = []
+    for k in steps[::-1][:_TAIL_STEPS].tolist():
+        front = _front(t, i, k)
+        if _on_edges([last], front):
+            break
+        lane = min(last.getLanes(), key=lambda la: la.getClosestLanePosAndDist(front)[1])
+        if lane.getClosestLanePosAndDist(front)[0] >= lane.getLength() - 0.5:
+            out.append(front)
+    return out
+
+
+def _connection_curve(con, along_m: float) -> shapely.LineString:
+    """A connection drawn as the quadratic curve its two lanes' directions span, and its to-lane's first
+    ``along_m`` metres."""
+    a, b = con.getFromLane().getShape(), con.getToLane().getShape()
+    p0, p1, p2 = np.array(a[-1][:2]), np.array(b[0][:2]), np.array(b[1][:2]) if len(b) > 1 else None
+    d0 = p0 - np.array(a[-2][:2]) if len(a) > 1 else np.zeros(2)
+    control = _corner(p0, d0, p1, p1 - p2 if p2 is not None else np.zeros(2))
+    u = np.linspace(0.0, 1.0, 17)[:, None]
+    curve = (1 - u) ** 2 * p0 + 2 * (1 - u) * u * control + u ** 2 * p1
+    after = np.asarray(b)[:, :2]
+    keep = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(after, axis=0).T))]) <= along_m
+    return shapely.LineString(np.vstack([curve, after[keep]]))
 
 
 def _corner(p0: np.ndarray, d0: np.ndarray, p1: np.ndarray, d1: np.ndarray) -> np.ndarray:
@@ -277,7 +315,9 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lan
     edges = _connected_run(net, from_depart, config.fill_gaps_m)
     visited = len(from_depart)
     logged = len(edges)
-    edges = extend(edges, config.extend_m)
+    tail = _past_end(t, i, steps, edges[-1])
+    turn = _exit_edge(edges[-1], tail) if tail else None  # its log ends inside the junction: the turn it took
+    edges = extend([*edges, turn] if turn is not None else edges, config.extend_m)
     k0 = int(steps[steps >= plan.depart_step][0])
     front = _front(t, i, k0)
     for j in range(min(2, logged)):  # its log begins inside the junction before route edge j: it came from there

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import json
 import os
 import shutil
@@ -116,8 +117,11 @@ def test_network_fidelity_is_measured_both_ways(converted: dict[str, Path], name
     network = _report(converted[name])["network"]
     assert network["topology_pct"] >= 95.0 and network["exit_links_kept"] <= network["exit_links"]
     assert network["shape_gap_m"]["p90"] <= 0.1 and network["shape_gap_m"]["max"] <= 1.0
-    assert network["shape_gap_back_m"]["p90"] <= 0.1
-    assert network["length_diff_m"]["p50"] <= 0.5
+    # No SUMO lane strays more than 1 m from the WOMD lanes it carries (netconvert's overlap avoidance moved
+    # lane starts 2 m sideways); none loses or gains more than 5 m (a lane swallowed by a junction did: 40 m
+    # became 0.5 m).
+    assert network["shape_gap_back_m"]["p90"] <= 0.1 and network["shape_gap_back_m"]["max"] <= 1.0
+    assert network["length_diff_m"]["p50"] <= 0.5 and network["length_diff_m"]["max"] <= 5.0
     bundle = load_bundle(converted[name])
     worst = network["length_worst_lanes"][0]
     k = int(np.flatnonzero((bundle.map.kind == 0) & (bundle.map.feature_id == worst["lane"]))[0])
@@ -128,6 +132,36 @@ def test_network_fidelity_is_measured_both_ways(converted: dict[str, Path], name
     if all(not e.startswith(":") for e, _ in pieces):  # normal lanes only: their lengths add up
         carried = sum(net.getLane(f"{e}_{i}").getLength() for e, i in pieces)
         assert carried >= worst["sumo_m"] - 0.01
+
+
+@pytest.mark.parametrize("name", SYNTHETIC)
+def test_routes_pass_the_last_logged_position(converted: dict[str, Path], name: str) -> None:
+    """A log that ends on the network (inside a junction, mid-turn, too) ends on its route: the route continues
+    along the turn the log took, not the straightest way on."""
+    import shapely
+    import sumolib
+
+    bundle = load_bundle(converted[name])
+    net = sumolib.net.readNet(str(bundle.net), withInternal=True)
+    everywhere = shapely.MultiLineString([np.asarray(lane.getShape())[:, :2] for e in net.getEdges()
+                                          for lane in e.getLanes()])
+    t = bundle.tracks
+    far = []
+    for agent in bundle.agents:
+        if agent["disposition"] != "routed":
+            continue
+        edges = [net.getEdge(e) for e in agent["route"]]
+        lanes = [lane.getShape() for e in edges for lane in e.getLanes()]
+        for a, b in itertools.pairwise(edges):
+            lanes += [net.getLane(c.getViaLaneID()).getShape() for c in a.getConnections(b) if c.getViaLaneID()]
+        i = agent["index"]
+        k = int(np.flatnonzero(t.valid[i])[-1])
+        front = (t.x[i, k] + 0.5 * t.length[i, k] * np.cos(t.heading[i, k]),
+                 t.y[i, k] + 0.5 * t.length[i, k] * np.sin(t.heading[i, k]))
+        gap = shapely.distance(shapely.Point(front), shapely.MultiLineString([np.asarray(s)[:, :2] for s in lanes]))
+        if gap > 2.0 and shapely.distance(shapely.Point(front), everywhere) <= 1.0:
+            far.append((agent["sumo_id"], round(float(gap), 1)))
+    assert far == []
 
 
 def test_lane_changer_gets_a_route(converted: dict[str, Path]) -> None:

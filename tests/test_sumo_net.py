@@ -11,6 +11,8 @@ import sumolib
 
 from converters.errors import ConversionError
 from converters.sumo_net import NetworkConfig, build_network, signal_row
+from converters.sumo_net.graph import lane_graph
+from converters.sumo_net.intersections import crossings, intersection_lanes, lane_end_nodes
 from converters.womd import read_scenario
 from converters.womd.types import Lane, LaneNeighbor, LaneType, Scenario, SignalState, SignalTable, Tracks
 
@@ -177,6 +179,24 @@ def test_crossing_lanes_become_one_junction_with_conflicts(tmp_path):
     assert min(d for d, _, _ in trace) > 3.0  # never together in the conflict area
     assert min(v for _, v, _ in trace) < 6.0  # one of them slowed down from 10 m/s to let the other pass
     assert not any(c for _, _, c in trace)
+
+
+def test_lane_from_a_junction_back_to_it_is_a_movement_through_it(tmp_path):
+    """A lane forking off where a junction begins and merging where it ends (here a left turn beside the
+    crossing lanes, longer than any connector) runs through the junction, not as an edge it would swallow."""
+    lanes = crossroad()
+    a = np.linspace(0.0, np.pi / 2, 40)
+    turn = np.stack([-10 + 10 * np.sin(a), 10 - 10 * np.cos(a), np.zeros_like(a)], axis=1)  # (-10, 0) → (0, 10)
+    lanes[1] = lane(1, lanes[1].polyline, exits=(2, 7))
+    lanes[6] = lane(6, lanes[6].polyline, (5, 7))
+    lanes[7] = lane(7, turn, (1,), (6,))
+    config = NetworkConfig(max_connector_length_m=5.0)
+    graph = lane_graph(scenario(lanes), config)
+    nodes = lane_end_nodes(graph, config)
+    assert intersection_lanes(graph, nodes, crossings(graph, config), set(), config) == {2, 5, 7}
+    result = build_network(scenario(lanes), tmp_path / "x", config)
+    assert result.lane_to_sumo[7][0][0].startswith(":J0")
+    assert result.report["length_diff_m"]["max"] <= 1.0 and result.report["topology_pct"] == 100.0
 
 
 def test_overpass_is_not_joined(tmp_path):

@@ -1,9 +1,9 @@
 """Finding intersections in a WOMD lane graph from geometry and topology.
 
 Real WOMD records do not set `interpolating`, so a lane counts as inside an intersection when it carries
-a traffic signal, crosses another lane at the same height, or is a connector that branches off and
-merges with such lanes (right turns). Lanes inside intersections become SUMO junction connections;
-each cluster of them (sharing ends or crossing) becomes one SUMO junction.
+a traffic signal, crosses another lane at the same height, is a connector that branches off and merges
+with such lanes (right turns), or runs from a junction's node back to it. Lanes inside intersections
+become SUMO junction connections; each cluster of them (sharing ends or crossing) becomes one SUMO junction.
 """
 
 from __future__ import annotations
@@ -74,7 +74,8 @@ def _same_level(a: LineString, b: LineString, max_dz: float) -> bool:
 
 def intersection_lanes(graph: LaneGraph, nodes: UnionFind, crossing: dict[int, set[int]],
                        signal_lanes: set[int], config: NetworkConfig) -> set[int]:
-    """WOMD lanes inside intersections: signalised or crossing lanes, plus short lanes branching off with them.
+    """WOMD lanes inside intersections: signalised or crossing lanes, short lanes branching off with them, and
+    lanes that start and end in the same junction.
 
     Lanes with no kept entry or no kept exit are left out: a junction connection needs an edge on both sides.
     """
@@ -87,6 +88,12 @@ def intersection_lanes(graph: LaneGraph, nodes: UnionFind, crossing: dict[int, s
         # short branches (right turns beside crossing lanes) are movements through the junction too.
         grown = {lid for lid in short - inside if nodes.find((lid, START)) in starts}
         kept = {lid for lid in inside | grown if graph.entries(lid) and graph.exits(lid)}
+        # A lane of any length from a junction's node back to it (from the fork at its entry to the merge at
+        # its exit, beside the crossing lanes) is a movement through it: as an edge, the junction would swallow it.
+        junction_of = {nodes.find((lid, side)): k for k, cluster in enumerate(junction_clusters(kept, nodes, crossing))
+                       for lid in cluster for side in (START, END)}
+        kept |= {lid for lid in set(graph.polylines) - kept if graph.entries(lid) and graph.exits(lid)
+                 and junction_of.get(nodes.find((lid, START)), -1) == junction_of.get(nodes.find((lid, END)), -2)}
         changed = kept != inside
         inside = kept
     return inside

@@ -11,10 +11,13 @@ import sumo
 
 from converters.errors import ConversionError
 
-# Keep WOMD coordinates and lane shapes: no offset, no cutting lanes back at nodes, no guessed extras.
+# Keep WOMD coordinates and lane shapes: no offset, no cutting lanes back at nodes, no moving a lane's first
+# point sideways where wide lanes meet at a junction (avoid-overlap: up to 2 m off the WOMD centre line), no
+# guessed extras.
 NETCONVERT_OPTIONS = (
     "--offset.disable-normalization", "true",
     "--junctions.minimal-shape", "true",
+    "--geometry.avoid-overlap", "false",
     "--geometry.remove", "false",
     "--no-turnarounds", "true",
     "--tls.guess", "false",
