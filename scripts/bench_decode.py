@@ -4,8 +4,8 @@
 
 Defaults to the real record in ../shared/womd/. The file is copied N times into one temporary
 shard so that the streaming reader, not a warm single record, is measured. Single process.
-Typed conversion (parsed proto → typed Scenario) is also given as a multiple of the protobuf parse
-of the same records, both timed in this run (target: at most 3x).
+Typed conversion (parsed proto and its record's bytes → typed Scenario) is also given as a multiple
+of the protobuf parse of the same records, both timed in this run (target: at most 3x).
 """
 
 from __future__ import annotations
@@ -45,8 +45,8 @@ def main() -> None:
         framing = _best(lambda: sum(1 for _ in TFRecordFile(shard)))
         parse = _best(lambda: [pb.Scenario.FromString(r) for r in TFRecordFile(shard)])
         parse_only = _best(lambda: [pb.Scenario.FromString(r) for r in records * args.repeat])
-        protos = [pb.Scenario.FromString(r) for r in records]
-        typing = _best(lambda: [_from_proto(p, "bench", 0) for p in protos * args.repeat])
+        parsed = [(pb.Scenario.FromString(r), r) for r in records]
+        typing = _best(lambda: [_from_proto(p, r, "bench", 0) for p, r in parsed * args.repeat])
         total = _best(lambda: sum(1 for _ in iter_scenarios(shard)))
     print(f"file: {args.file} ({n} scenarios, {mb:.1f} MB in the shard)")
     print(f"framing + both CRCs : {mb / framing:8.1f} MB/s")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import gc
 import struct
 import tracemalloc
 from collections import Counter
@@ -117,8 +118,8 @@ def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
 
 # --- bulk wire readers against the field-by-field path ----------------------------------------------
 
-BULK_READERS = ("_state_table", "_polylines", "_lane_link_table")
-FIELD_BY_FIELD = ("_state_rows", "_points", "_lane_links")
+BULK_READERS = ("_state_table", "_polylines", "_lane_link_table", "_lane_state_table")
+FIELD_BY_FIELD = ("_state_rows", "_points", "_lane_links", "_lane_state_rows")
 
 
 def assert_identical(a, b, where: str = "scenario") -> None:
@@ -253,6 +254,191 @@ def test_bulk_readers_on_unusual_encodings(edit, bulk: bool, monkeypatch: pytest
     fast, slow, calls = decode_both(proto.SerializeToString(), monkeypatch)
     assert bool(calls) is not bulk
     assert_identical(fast, slow)
+
+
+# --- the record's own bytes, laid out otherwise than protobuf serializes them ----------------------------
+
+def entries(data: bytes) -> list[tuple[int, int, object]]:
+    """(field number, wire type, value) in record order; length-delimited values stay bytes."""
+    out, pos = [], 0
+    while pos < len(data):
+        key, pos = wire.varint(data, pos)
+        number, wire_type = key >> 3, key & 7
+        if wire_type == 0:
+            value, pos = wire.varint(data, pos)
+        else:
+            size = {1: 8, 5: 4}.get(wire_type)
+            if size is None:
+                size, pos = wire.varint(data, pos)
+            value, pos = data[pos:pos + size], pos + size
+        out.append((number, wire_type, value))
+    return out
+
+
+def emit(fields: list[tuple[int, int, object]]) -> bytes:
+    return b"".join(wire.length_delimited(n, v) if w == 2 else wire.key(n, w) + (wire.encode_varint(v) if w == 0 else v)
+                    for n, w, v in fields)
+
+
+def edit_field(data: bytes, number: int, edit, which=lambda k: True) -> bytes:
+    """``data`` with edit(payload) for the chosen entries (by their index k) of length-delimited field ``number``."""
+    picked = [k for k, (n, w, _) in enumerate(entries(data)) if n == number and w == 2]
+    chosen = {k for i, k in enumerate(picked) if which(i)}
+    return emit([(n, w, edit(v) if k in chosen else v) for k, (n, w, v) in enumerate(entries(data))])
+
+
+def reversed_fields(payload: bytes) -> bytes:
+    return emit(entries(payload)[::-1])
+
+
+def in_lanes(data: bytes, edit) -> bytes:
+    """``data`` with ``edit`` applied to its LaneCenter payloads (field 8 of Scenario, 3 of MapFeature)."""
+    return edit_field(data, 8, lambda feature: edit_field(feature, 3, edit))
+
+
+def lane_fields_reversed(data: bytes) -> bytes:
+    return in_lanes(data, reversed_fields)
+
+
+def lane_points_interleaved(data: bytes) -> bytes:
+    def edit(lane: bytes) -> bytes:
+        fields = entries(lane)
+        points = [f for f in fields if f[0] == 8]
+        rest = [f for f in fields if f[0] != 8]
+        return emit(points[:1] + rest + points[1:]) if len(points) > 1 and len(rest) > 3 else lane
+    return in_lanes(data, edit)
+
+
+def states_reversed(data: bytes) -> bytes:
+    return edit_field(data, 2, lambda track: edit_field(track, 3, reversed_fields))
+
+
+def track_id_after_states(data: bytes) -> bytes:
+    return edit_field(data, 2, reversed_fields)
+
+
+def track_id_between_states(data: bytes) -> bytes:
+    def edit(track: bytes) -> bytes:
+        fields = entries(track)
+        return emit(fields[:5] + [f for f in fields if f[0] == 1] + fields[5:])
+    return edit_field(data, 2, edit)
+
+
+def lane_in_two_entries(data: bytes) -> bytes:
+    # A repeated singular message field merges: the parser joins the two halves into one lane.
+    def edit(feature: bytes) -> bytes:
+        out = []
+        for n, w, v in entries(feature):
+            halves = [emit(entries(v)[:3]), emit(entries(v)[3:])] if n == 3 else [v]
+            out += [(n, w, half) for half in halves]
+        return emit(out)
+    return edit_field(data, 8, edit)
+
+
+def lane_replaced_by_road_line(data: bytes) -> bytes:
+    point = emit([(axis, 1, struct.pack("<d", value)) for axis, value in ((1, 5.0), (2, 6.0), (3, 7.0))])
+    line = emit([(1, 0, 2), (2, 2, point)])
+    return edit_field(data, 8, lambda feature: feature + wire.length_delimited(4, line), lambda k: k == 0)
+
+
+def overlong_varint_in_a_segment(data: bytes) -> bytes:
+    # lane_start_index as a 2-byte varint, its length byte kept canonical: the parser reads a different split.
+    def edit(lane: bytes) -> bytes:
+        out = []
+        for n, w, v in entries(lane):
+            if n == 13 and (not out or out[-1][0] != 13):
+                fields = entries(v)
+                v = bytes([0x08, fields[0][2] | 0x80, 0x00]) + emit(fields[1:])
+            out.append((n, w, v))
+        return emit(out)
+    return in_lanes(data, edit)
+
+
+def five_byte_negative_int32(data: bytes) -> bytes:
+    # -3 as the 5-byte varint of 2**32 - 3: the parser cuts int32 fields to 32 bits.
+    def edit(lane: bytes) -> bytes:
+        return emit([(n, w, emit([(1, 0, 2**32 - 3), *entries(v)[1:]]) if n == 14 else v) for n, w, v in entries(lane)])
+    return in_lanes(data, edit)
+
+
+def lane_state_fields_reversed(data: bytes) -> bytes:
+    return edit_field(data, 7, lambda step: edit_field(step, 1, reversed_fields))
+
+
+def unknown_signal_state(data: bytes) -> bytes:
+    # In place, so the layout stays: the parser keeps the closed enum's unknown value as an unknown field.
+    def edit(lane_state: bytes) -> bytes:
+        return emit([(n, w, 99 if n == 2 else v) for n, w, v in entries(lane_state)])
+    return edit_field(data, 7, lambda step: edit_field(step, 1, edit), lambda k: k == 3)
+
+
+def unknown_field_for_a_signal_state(data: bytes) -> bytes:
+    def edit(lane_state: bytes) -> bytes:
+        return emit([(5 if n == 2 else n, w, v) for n, w, v in entries(lane_state)])
+    return edit_field(data, 7, lambda step: edit_field(step, 1, edit), lambda k: k == 3)
+
+
+def unknown_field_in_a_lane_state(data: bytes) -> bytes:
+    def edit(lane_state: bytes) -> bytes:
+        fields = entries(lane_state)
+        return emit([fields[0], (15, 0, 1), *fields[1:]])
+    return edit_field(data, 7, lambda step: edit_field(step, 1, edit), lambda k: k == 3)
+
+
+def lane_state_with_wide_lane_id(data: bytes) -> bytes:
+    return edit_field(data, 7, lambda step: edit_field(step, 1, lambda ls: emit([(1, 0, 2**62 + 5), *entries(ls)[1:]])))
+
+
+@pytest.mark.parametrize("edit, bulk", [pytest.param(edit, bulk, id=edit.__name__) for edit, bulk in [
+    (states_reversed, True),
+    (track_id_after_states, True),
+    (track_id_between_states, False),
+    (lane_in_two_entries, True),
+    (lane_replaced_by_road_line, True),
+    (lane_fields_reversed, True),
+    (lane_points_interleaved, False),
+    (overlong_varint_in_a_segment, False),
+    (five_byte_negative_int32, False),
+    (lane_state_fields_reversed, False),
+    (unknown_signal_state, False),
+    (unknown_field_in_a_lane_state, False),
+    (unknown_field_for_a_signal_state, False),
+    (lane_state_with_wide_lane_id, True),
+]])
+def test_bulk_readers_on_unusual_record_bytes(edit, bulk: bool, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The bulk readers read the record's own bytes: any valid layout reads right or falls back."""
+    data = edit(TFRecordFile(BUNDLED_WOMD / "four_way.tfrecord").read(0))
+    fast, slow, calls = decode_both(data, monkeypatch)
+    assert bool(calls) is not bulk
+    assert_identical(fast, slow)
+
+
+def test_unusual_record_bytes_change_the_scenario() -> None:
+    """The edits above are not no-ops: each one the parser reads differently shows in the decode."""
+    data = TFRecordFile(BUNDLED_WOMD / "four_way.tfrecord").read(0)
+    base = decode_scenario(data)
+    lane_id, lane = next(iter(base.lanes.items()))
+    assert decode_scenario(lane_replaced_by_road_line(data)).road_lines.keys() - base.road_lines.keys() == {lane_id}
+    assert {lane.right_boundaries[0].lane_start_index
+            for lane in decode_scenario(five_byte_negative_int32(data)).lanes.values() if lane.right_boundaries} == {-3}
+    assert decode_scenario(unknown_signal_state(data)).signals.states[3].tolist() == [0] * base.signals.num_lanes
+    assert base.signals.states[3].any()
+    assert (decode_scenario(lane_state_with_wide_lane_id(data)).signals.lane_ids == 2**62 + 5).all()
+    assert np.array_equal(decode_scenario(lane_in_two_entries(data)).lanes[lane_id].polyline, lane.polyline)
+
+
+def test_decode_leaves_the_collector_as_it_was() -> None:
+    data = encode_scenario(tiny_scenario())
+    for enabled in (True, False):
+        (gc.enable if enabled else gc.disable)()
+        try:
+            decode_scenario(data)
+            assert gc.isenabled() is enabled
+            with pytest.raises(RecordError):
+                decode_scenario(encode_scenario(dataclasses.replace(tiny_scenario(), current_time_index=500)))
+            assert gc.isenabled() is enabled
+        finally:
+            gc.enable()
 
 
 def test_lane_reported_twice_in_a_step_keeps_the_last_report() -> None:

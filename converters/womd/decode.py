@@ -5,20 +5,26 @@ non-fatal oddities (single-point lanes, dangling lane references, validity gaps)
 `Scenario.issues`, each naming the file and record.
 
 Reading a parsed proto attribute by attribute (about 0.1 µs each) made typed conversion some 25x the
-parse of a real scenario, so its bulk (track states, map points, lane neighbours and boundaries) is read
-with numpy from the wire bytes of re-serialized sub-messages instead. Re-serialization is canonical
-(known fields once, in field-number order, unknown fields last), and each bulk reader checks every key
-byte it relies on: where a check fails it returns None and the caller reads that part field by field,
-with the same result.
+parse of a real scenario, so its bulk (track states, map points, lane neighbours and boundaries, signal
+reports) is read with numpy from the record's own bytes instead. View messages (`_VIEWS`) hand over those
+sub-messages' wire bytes, located by the C parser; they may be laid out in any valid way, so each bulk
+reader checks every byte it relies on: where a check fails it returns None and the caller reads that part
+field by field, with the same result.
 """
 
 from __future__ import annotations
 
+import gc
 import os
+import re
+from collections import deque
 from collections.abc import Iterator, Sequence
-from itertools import islice
-from operator import attrgetter
+from contextlib import contextmanager
+from dataclasses import fields
+from itertools import accumulate, repeat
+from operator import attrgetter, methodcaller
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
@@ -49,6 +55,11 @@ _STATE_FIELDS = ("center_x", "center_y", "center_z", "length", "width", "height"
 _POLYGON_KINDS = ("crosswalk", "speed_bump", "driveway")
 _STATE_VALUES = attrgetter(*_STATE_FIELDS)  # one C call a state instead of ten getattr
 _XYZ = attrgetter("x", "y", "z")
+_LANE_VALUES = attrgetter("type", "speed_limit_mph", "interpolating", "entry_lanes", "exit_lanes")
+_FEATURE_KIND = methodcaller("WhichOneof", "feature_data")
+_ID = attrgetter("id")
+
+T = TypeVar("T")
 
 
 def _read_varint(data: bytes, pos: int) -> tuple[int, int]:
@@ -78,6 +89,30 @@ def _looks_like_tf_example(data: bytes) -> bool:
         return 0 < key_len == len(key) and key.isascii() and key.decode().isprintable()
     except (IndexError, UnicodeDecodeError):
         return False
+
+
+def _build(cls: type[T], *columns: Sequence) -> list[T]:
+    """Instances of the frozen, slotted dataclass ``cls``, its fields (in order) taken from ``columns``.
+
+    The generated __init__ runs a Python frame and an object.__setattr__ per field; setting the slots
+    through their descriptors from map() is about 2x faster for the thousands of map objects of a
+    scenario, with the same result (the types have no __post_init__).
+    """
+    objects = list(map(object.__new__, repeat(cls, len(columns[0]))))
+    for field, values in zip(fields(cls), columns, strict=True):
+        deque(map(getattr(cls, field.name).__set__, objects, values), maxlen=0)
+    return objects
+
+
+def _transpose(rows: Sequence[Sequence], width: int) -> list[list]:
+    """The ``width`` columns of ``rows``, also when there are none."""
+    return [list(column) for column in zip(*rows, strict=True)] or [[] for _ in range(width)]
+
+
+def _split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
+    """``items`` cut into consecutive tuples of ``counts`` items each."""
+    ends = list(accumulate(counts))
+    return [tuple(items[a:b]) for a, b in zip([0, *ends], ends, strict=False)]
 
 
 # --- field-by-field readers (the reference, and the fallback of the bulk readers) ------------------------
@@ -117,7 +152,51 @@ def _lane_links(lane: pb.LaneCenter) -> tuple[tuple, tuple, tuple, tuple]:
             _boundaries(lane.left_boundaries), _boundaries(lane.right_boundaries))
 
 
+def _lane_state_rows(proto: pb.Scenario) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(lane, state, stop point) of every signal report, steps in order."""
+    reports = [(ls.lane, ls.state, *_XYZ(ls.stop_point)) for dms in proto.dynamic_map_states for ls in dms.lane_states]
+    lanes = np.array([r[0] for r in reports], np.int64)
+    states = np.array([r[1] for r in reports], np.int8)
+    return lanes, states, np.array([r[2:] for r in reports], np.float64).reshape(-1, 3)
+
+
 # --- bulk readers over wire bytes ---------------------------------------------------------------------------
+
+def _views(specs: dict[str, tuple[type[Message], dict[str, str | None]]]) -> dict[str, type[Message]]:
+    """Message classes that read chosen fields of WOMD messages as their wire bytes, located by the C parser.
+
+    ``specs``: view name → (the message it reads, {field: None or a view name}). None reads the field as
+    repeated bytes: each entry's payload, in record order. A view name reads it as that view, one singular
+    message: protobuf merges every entry into it, which parses their payloads concatenated, so the repeated
+    bytes of that view collect the payloads of all entries, in record order.
+    """
+    file = descriptor_pb2.FileDescriptorProto(name="scorp_bytes_view.proto", package="scorp_bytes_view",
+                                              syntax="proto2")
+    kind = descriptor_pb2.FieldDescriptorProto
+    for name, (message, view_fields) in specs.items():
+        view = file.message_type.add(name=name)
+        for field, of in view_fields.items():
+            number = message.DESCRIPTOR.fields_by_name[field].number
+            if of is None:
+                view.field.add(name=field, number=number, type=kind.TYPE_BYTES, label=kind.LABEL_REPEATED)
+            else:
+                view.field.add(name=field, number=number, type=kind.TYPE_MESSAGE, label=kind.LABEL_OPTIONAL,
+                               type_name=f".scorp_bytes_view.{of}")
+    pool = descriptor_pool.DescriptorPool()
+    pool.Add(file)
+    return {name: message_factory.GetMessageClass(pool.FindMessageTypeByName(f"scorp_bytes_view.{name}"))
+            for name in specs}
+
+
+_KINDS = ("lane", "road_line", "road_edge", "stop_sign", *_POLYGON_KINDS)
+_LINK_FIELDS = ("left_neighbors", "right_neighbors", "left_boundaries", "right_boundaries")
+_LINKS = attrgetter(*_LINK_FIELDS)
+_VIEWS = _views({
+    "Scenario": (pb.Scenario, {"tracks": None, "dynamic_map_states": "LaneStates", "map_features": "FeatureData"}),
+    "LaneStates": (pb.DynamicMapState, {"lane_states": None}),
+    "FeatureData": (pb.MapFeature, dict.fromkeys(_KINDS)),
+    "LaneLinks": (pb.LaneCenter, dict.fromkeys(_LINK_FIELDS)),
+})
 
 # numpy dtype of the payload of each supported scalar type; a bool is a varint, one byte when canonical.
 _WIRE = {FieldDescriptor.TYPE_DOUBLE: (1, "<f8"), FieldDescriptor.TYPE_FLOAT: (5, "<f4"),
@@ -149,10 +228,20 @@ _POINT_ENTRY = np.dtype([("key", "u1"), ("size", "u1"), ("x_key", "u1"), ("x", "
 _POINT_KEYS = {axis: _key(pb.MapPoint, axis, 1) for axis in "xyz"}
 
 
-def _field_offset(data: bytes, key: int) -> int | None:
-    """Offset of the first field with the one-byte ``key`` in a serialized message, walking the ones before."""
-    pos = 0
-    while pos < len(data):
+def _key_class(wire_type: int) -> bytes:
+    """Regex character class of the one-byte keys (fields 1-15) of a wire type."""
+    return b"[%s]" % b"".join(b"\\x%02x" % (number << 3 | wire_type) for number in range(1, 16))
+
+
+# A run of varint, 64-bit and 32-bit fields with one-byte keys: skipped in C, where most walks end.
+_SCALAR_RUN = re.compile(b"(?:%s[\\x80-\\xff]{0,9}[\\x00-\\x7f]|%s[\\x00-\\xff]{8}|%s[\\x00-\\xff]{4})*"
+                         % (_key_class(0), _key_class(1), _key_class(5)))
+
+
+def _field_offset(data: bytes, key: int, start: int, end: int) -> int | None:
+    """Offset of the first field with the one-byte length-delimited ``key`` in the message data[start:end]."""
+    pos = _SCALAR_RUN.match(data, start, end).end()
+    while pos < end:
         tag = data[pos]
         if tag == key:
             return pos
@@ -168,6 +257,13 @@ def _field_offset(data: bytes, key: int) -> int | None:
         else:
             return None
     return None
+
+
+def _records(buf: np.ndarray, dtype: np.dtype, offsets: np.ndarray) -> np.ndarray:
+    """The ``dtype`` records that start at the byte ``offsets`` of ``buf`` (copied out: any alignment)."""
+    if not len(offsets):
+        return np.zeros(0, dtype)
+    return sliding_window_view(buf, dtype.itemsize)[offsets].view(dtype)[:, 0]
 
 
 def _layout(data: bytes, start: int, end: int, columns: dict[int, tuple[int, str]]) -> list[tuple[int, int, str]]:
@@ -206,7 +302,7 @@ def _flat_table(data: bytes, starts: np.ndarray, sizes: np.ndarray,
             "itemsize": size,
         })
         picked = sizes[todo] == size
-        fields = sliding_window_view(buf, size)[starts[todo[picked]]].view(record)[:, 0]
+        fields = _records(buf, record, starts[todo[picked]])
         same = np.ones(len(fields), bool)
         for offset, column, dtype in layout:
             same &= fields[f"k{column}"] == data[start + offset]
@@ -221,18 +317,16 @@ def _flat_table(data: bytes, starts: np.ndarray, sizes: np.ndarray,
     return table
 
 
-def _state_table(proto: pb.Scenario, num_steps: int) -> np.ndarray | None:
-    """`_state_rows` read from the tracks' wire bytes; None if they are not laid out as checked here."""
-    blobs = [track.SerializeToString() for track in proto.tracks]
-    firsts, ends, end = [], [], 0
-    for blob in blobs:
-        first = _field_offset(blob, _STATES_KEY)
+def _state_table(blobs: Sequence[bytes], num_steps: int) -> np.ndarray | None:
+    """`_state_rows` read from the serialized tracks; None if they are not laid out as checked here."""
+    data = b"".join(blobs)
+    ends = list(accumulate(map(len, blobs)))
+    firsts = []
+    for start, end in zip([0, *ends], ends, strict=False):
+        first = _field_offset(data, _STATES_KEY, start, end)
         if first is None:
             return None
-        firsts.append(end + first)
-        end += len(blob)
-        ends.append(end)
-    data = b"".join(blobs)
+        firsts.append(first)
     buf = np.frombuffer(data, np.uint8)
     # A track's states are consecutive (key, one-byte length, payload) entries: step all tracks at once.
     keys = np.empty((num_steps, len(blobs)), np.int64)
@@ -251,6 +345,14 @@ def _state_table(proto: pb.Scenario, num_steps: int) -> np.ndarray | None:
     return None if table is None else table.reshape(len(blobs), num_steps, len(_STATE_FIELDS))
 
 
+def _point_entries(entries: np.ndarray, keys: np.ndarray | int) -> np.ndarray:
+    """Which `_POINT_ENTRY` records are entries with ``keys`` that hold a 27-byte (x, y, z) point."""
+    ok = (entries["key"] == keys) & (entries["size"] == _POINT_SIZE)
+    for axis, key in _POINT_KEYS.items():
+        ok &= entries[f"{axis}_key"] == key
+    return ok
+
+
 def _polylines(blobs: Sequence[bytes], keys: Sequence[int], counts: Sequence[int]) -> list[np.ndarray] | None:
     """(P, 3) float64 points of the repeated MapPoint field (``keys``, ``counts`` points) of serialized messages.
 
@@ -260,42 +362,19 @@ def _polylines(blobs: Sequence[bytes], keys: Sequence[int], counts: Sequence[int
     """
     blocks = []
     for blob, key, count in zip(blobs, keys, counts, strict=True):
-        first = _field_offset(blob, key) if count else 0
+        first = _field_offset(blob, key, 0, len(blob)) if count else 0
         if first is None or first + count * _POINT_ENTRY.itemsize > len(blob):
             return None
         blocks.append(blob[first:first + count * _POINT_ENTRY.itemsize])
     entries = np.frombuffer(b"".join(blocks), _POINT_ENTRY)
     per_message = np.array(counts, np.int64)
-    ok = (entries["key"] == np.repeat(np.array(keys, np.uint8), per_message)) & (entries["size"] == _POINT_SIZE)
-    for axis, key in _POINT_KEYS.items():
-        ok &= entries[f"{axis}_key"] == key
-    if not ok.all():
+    if not _point_entries(entries, np.repeat(np.array(keys, np.uint8), per_message)).all():
         return None
     points = np.stack([entries["x"], entries["y"], entries["z"]], axis=1)
     bounds = np.cumsum(per_message).tolist()
     return [points[a:b] for a, b in zip([0, *bounds], bounds, strict=False)]
 
 
-def _bytes_view(message: type[Message], fields: Sequence[str]) -> type[Message]:
-    """A message class with only the named repeated message fields of ``message``, each as repeated bytes.
-
-    Parsing a serialized ``message`` with it hands over those sub-messages' wire bytes, located by the C parser.
-    """
-    name = message.DESCRIPTOR.name
-    file = descriptor_pb2.FileDescriptorProto(name=f"scorp_bytes_view/{name}.proto", package="scorp_bytes_view",
-                                              syntax="proto2")
-    view = file.message_type.add(name=name)
-    for field in fields:
-        view.field.add(name=field, number=message.DESCRIPTOR.fields_by_name[field].number,
-                       type=descriptor_pb2.FieldDescriptorProto.TYPE_BYTES,
-                       label=descriptor_pb2.FieldDescriptorProto.LABEL_REPEATED)
-    pool = descriptor_pool.DescriptorPool()
-    pool.Add(file)
-    return message_factory.GetMessageClass(pool.FindMessageTypeByName(f"scorp_bytes_view.{name}"))
-
-
-_LaneLinkBytes = _bytes_view(pb.LaneCenter, ("left_neighbors", "right_neighbors", "left_boundaries",
-                                             "right_boundaries"))
 # LaneNeighbor and BoundarySegment are made of varints only (keys, values, lengths). Fully set, they are
 # token rows with the keys at the even places: a segment is 8 tokens, a neighbour a 10-token head
 # (fields 1-5) then one 10-token row (key, length, segment) per boundary.
@@ -304,8 +383,8 @@ _SEGMENT_KEYS = [_key(pb.BoundarySegment, f, 0)
 _NEIGHBOR_KEYS = [_key(pb.LaneNeighbor, f, 0) for f in
                   ("feature_id", "self_start_index", "self_end_index", "neighbor_start_index", "neighbor_end_index")]
 _NESTED_SEGMENT_KEYS = [_key(pb.LaneNeighbor, "boundaries", 2), *_SEGMENT_KEYS]
-# boundary_type is a closed enum: the parser keeps an unknown value as an unknown field with the same
-# key, which re-serializes where the field would be, so a value read here must be a known one.
+# boundary_type is a closed enum: the parser keeps an unknown value as an unknown field, so a value read
+# here must be a known one.
 _ROAD_LINE_TYPES = list(pb.RoadLine.RoadLineType.values())
 _VARINT_LIMITS = np.array([1 << 7 * k for k in range(1, 10)], np.uint64)
 
@@ -313,7 +392,8 @@ _VARINT_LIMITS = np.array([1 << 7 * k for k in range(1, 10)], np.uint64)
 def _varints(messages: Sequence[bytes]) -> tuple[np.ndarray, np.ndarray] | None:
     """The varints the concatenated ``messages`` consist of (uint64), and the index of each message's first.
 
-    None unless every message is a nonempty whole number of varints of at most 10 bytes each.
+    None unless every message is a nonempty whole number of minimally encoded varints of at most 10 bytes
+    (so that a token's size follows from its value).
     """
     sizes = np.fromiter(map(len, messages), np.int64, len(messages))
     if not sizes.all():
@@ -325,18 +405,26 @@ def _varints(messages: Sequence[bytes]) -> tuple[np.ndarray, np.ndarray] | None:
     starts = np.concatenate([[0], ends[:-1]])
     message_starts = np.cumsum(sizes) - sizes
     first = np.searchsorted(starts, message_starts)
-    if (not len(ends) or ends[-1] != len(buf) or (ends - starts).max() > 10 or (first >= len(starts)).any()
-            or (starts[first] != message_starts).any()):
+    lengths = ends - starts
+    if (not len(ends) or ends[-1] != len(buf) or lengths.max() > 10 or (buf[ends[lengths > 1] - 1] == 0).any()
+            or (first >= len(starts)).any() or (starts[first] != message_starts).any()):
         return None
-    shift = (np.arange(len(buf)) - np.repeat(starts, ends - starts)).astype(np.uint64) * np.uint64(7)
+    shift = (np.arange(len(buf)) - np.repeat(starts, lengths)).astype(np.uint64) * np.uint64(7)
     return np.add.reduceat((buf & 0x7F).astype(np.uint64) << shift, starts), first
+
+
+def _int32(values: np.ndarray) -> bool:
+    """Whether int64 ``values`` all fit an int32 field (the parser would cut a wider varint to 32 bits)."""
+    return bool(((values >= -(1 << 31)) & (values < 1 << 31)).all())
 
 
 def _segments(rows: np.ndarray) -> list[BoundarySegment] | None:
     """BoundarySegments from (K, 8) token rows; None unless each is a fully set segment."""
-    if not (rows[:, ::2] == _SEGMENT_KEYS).all() or not np.isin(rows[:, 7], _ROAD_LINE_TYPES).all():
+    values = rows[:, 1::2].view(np.int64)
+    if (not (rows[:, ::2] == _SEGMENT_KEYS).all() or not np.isin(rows[:, 7], _ROAD_LINE_TYPES).all()
+            or not _int32(values[:, :2])):
         return None
-    return list(map(BoundarySegment, *rows[:, 1::2].view(np.int64).T.tolist()))
+    return _build(BoundarySegment, *values.T.tolist())
 
 
 def _segment_messages(messages: Sequence[bytes]) -> list[BoundarySegment] | None:
@@ -355,19 +443,17 @@ def _neighbor_messages(messages: Sequence[bytes]) -> list[LaneNeighbor] | None:
     rows, heads = tokens[0].reshape(-1, 10), tokens[1] // 10
     nested = np.ones(len(rows), bool)
     nested[heads] = False
+    head_values = rows[heads, 1::2].view(np.int64)
     # A nested segment's length token must cover exactly its 8 tokens: nothing else hides inside it.
     sizes = np.searchsorted(_VARINT_LIMITS, rows[nested, 2:], side="right").sum(axis=1) + 8
     if (not (rows[heads, ::2] == _NEIGHBOR_KEYS).all() or not (rows[nested, ::2] == _NESTED_SEGMENT_KEYS).all()
-            or (rows[nested, 1] != sizes).any()):
+            or (rows[nested, 1] != sizes).any() or not _int32(head_values[:, 1:])):
         return None
     segments = _segments(np.ascontiguousarray(rows[nested, 2:]))
     if segments is None:
         return None
-    first_segment = (heads - np.arange(len(heads))).tolist()  # nested rows before each head
     segment_counts = (np.diff(np.append(heads, len(rows))) - 1).tolist()
-    return [LaneNeighbor(*values, tuple(segments[first:first + count]))
-            for values, first, count in zip(rows[heads, 1::2].view(np.int64).tolist(), first_segment, segment_counts,
-                                            strict=True)]
+    return _build(LaneNeighbor, *head_values.T.tolist(), _split(segments, segment_counts))
 
 
 def _lane_link_table(lanes: Sequence[pb.LaneCenter], blobs: Sequence[bytes]) -> list[tuple] | None:
@@ -375,20 +461,50 @@ def _lane_link_table(lanes: Sequence[pb.LaneCenter], blobs: Sequence[bytes]) -> 
     if not lanes:
         return []
     # Concatenated messages parse as one, their repeated fields appended: all lanes' links in one call.
-    links = _LaneLinkBytes.FromString(b"".join(blobs))
-    counts = [(len(lane.left_neighbors), len(lane.right_neighbors), len(lane.left_boundaries),
-               len(lane.right_boundaries)) for lane in lanes]
-    fields = (links.left_neighbors, links.right_neighbors, links.left_boundaries, links.right_boundaries)
-    if [len(f) for f in fields] != [sum(column) for column in zip(*counts, strict=True)]:
+    links = _LINKS(_VIEWS["LaneLinks"].FromString(b"".join(blobs)))
+    counts = [list(map(len, _LINKS(lane))) for lane in lanes]
+    totals = [sum(column) for column in zip(*counts, strict=True)]
+    if list(map(len, links)) != totals:
         return None
-    neighbors = _neighbor_messages([*fields[0], *fields[1]])
-    segments = _segment_messages([*fields[2], *fields[3]])
+    neighbors = _neighbor_messages([*links[0], *links[1]])
+    segments = _segment_messages([*links[2], *links[3]])
     if neighbors is None or segments is None:
         return None
-    left_n, right_n = iter(neighbors), iter(neighbors[len(fields[0]):])
-    left_b, right_b = iter(segments), iter(segments[len(fields[2]):])
-    return [(tuple(islice(left_n, a)), tuple(islice(right_n, b)), tuple(islice(left_b, c)), tuple(islice(right_b, d)))
-            for a, b, c, d in counts]
+    left_n, right_n, left_b, right_b = zip(*counts, strict=True)
+    return list(zip(_split(neighbors, left_n), _split(neighbors[totals[0]:], right_n),
+                    _split(segments, left_b), _split(segments[totals[2]:], right_b), strict=True))
+
+
+# A fully set lane state is its lane's key and varint, then this tail: the state's key and one byte,
+# then the stop point's entry.
+_LANE_KEY = _key(pb.TrafficSignalLaneState, "lane", 0)
+_LANE_STATE_TAIL = np.dtype([("state_key", "u1"), ("state", "u1"), *_POINT_ENTRY.descr])
+_STATE_KEY = _key(pb.TrafficSignalLaneState, "state", 0)
+_STOP_POINT_KEY = _key(pb.TrafficSignalLaneState, "stop_point", 2)
+_SIGNAL_STATES = list(pb.TrafficSignalLaneState.State.values())  # a closed enum, as boundary_type
+_VARINT_SHIFTS = np.arange(0, 70, 7, dtype=np.uint64)
+
+
+def _lane_state_table(blobs: Sequence[bytes]) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """`_lane_state_rows` read from the serialized lane states; None unless each is fully set, in field order."""
+    sizes = np.fromiter(map(len, blobs), np.int64, len(blobs))
+    ends = np.cumsum(sizes)
+    starts = ends - sizes
+    lane_bytes = sizes - 1 - _LANE_STATE_TAIL.itemsize
+    if ((lane_bytes < 1) | (lane_bytes > 10)).any():
+        return None
+    buf = np.frombuffer(b"".join(blobs), np.uint8)
+    tail = _records(buf, _LANE_STATE_TAIL, ends - _LANE_STATE_TAIL.itemsize)
+    digits = buf[np.minimum(starts[:, None] + 1 + np.arange(10), len(buf) - 1)]  # the lane varint, and more
+    in_lane = np.arange(10) < lane_bytes[:, None]
+    continued = np.arange(10) < lane_bytes[:, None] - 1
+    if not ((buf[starts] == _LANE_KEY).all() and (tail["state_key"] == _STATE_KEY).all()
+            and np.isin(tail["state"], _SIGNAL_STATES).all() and _point_entries(tail, _STOP_POINT_KEY).all()
+            and ((digits >= 0x80) == continued)[in_lane].all()):
+        return None
+    lanes = ((digits & 0x7F).astype(np.uint64) << _VARINT_SHIFTS) * in_lane
+    points = np.stack([tail["x"], tail["y"], tail["z"]], axis=1)
+    return lanes.sum(axis=1, dtype=np.uint64).view(np.int64), tail["state"].astype(np.int8), points
 
 
 # --- typed conversion ---------------------------------------------------------------------------------------
@@ -404,11 +520,11 @@ _SHAPES = {
 }
 
 
-def _tracks(proto: pb.Scenario, num_steps: int) -> Tracks:
+def _tracks(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> Tracks:
     for track in proto.tracks:
         if len(track.states) != num_steps:
             raise ValueError(f"track {track.id} has {len(track.states)} states, scenario has {num_steps} timestamps")
-    table = _state_table(proto, num_steps) if proto.tracks and num_steps else None
+    table = _state_table(blobs, num_steps) if proto.tracks and num_steps else None
     if table is None:
         table = _state_rows(proto, num_steps)
     f32 = np.float32
@@ -422,30 +538,23 @@ def _tracks(proto: pb.Scenario, num_steps: int) -> Tracks:
     )
 
 
-def _signals(proto: pb.Scenario, num_steps: int) -> SignalTable:
-    lane_index: dict[int, int] = {}  # lane → column, in order of first report
-    stop_points: list[tuple[float, float, float]] = []  # of each lane's first report
-    reported: dict[tuple[int, int], int] = {}  # (step, column) → state; a lane reported twice: the last
-    for step, dms in enumerate(proto.dynamic_map_states):
-        for ls in dms.lane_states:
-            column = lane_index.setdefault(ls.lane, len(lane_index))
-            if column == len(stop_points):
-                p = ls.stop_point
-                stop_points.append((p.x, p.y, p.z))
-            reported[step, column] = ls.state
-    steps = max(num_steps, len(proto.dynamic_map_states))
-    states = np.zeros((steps, len(lane_index)), np.int8)
-    observed = np.zeros((steps, len(lane_index)), bool)
-    if reported:
-        cells = tuple(np.array(list(reported)).T)
-        states[cells] = list(reported.values())
-        observed[cells] = True
-    return SignalTable(
-        lane_ids=np.array(list(lane_index), np.int64),
-        states=states,
-        observed=observed,
-        stop_points=np.array(stop_points, np.float64).reshape(-1, 3),
-    )
+def _signals(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> SignalTable:
+    """Signal reports by step and lane: lanes in order of first report, the last report of a lane in a step."""
+    reports = _lane_state_table(blobs)
+    lanes, states, points = _lane_state_rows(proto) if reports is None else reports
+    counts = [len(dms.lane_states) for dms in proto.dynamic_map_states]
+    lane_ids, first, inverse = np.unique(lanes, return_index=True, return_inverse=True)
+    by_first = np.argsort(first)
+    column = np.empty_like(by_first)
+    column[by_first] = np.arange(len(by_first))
+    cells = np.repeat(np.arange(len(counts)), counts) * len(lane_ids) + column[inverse]
+    last = len(cells) - 1 - np.unique(cells[::-1], return_index=True)[1]
+    table = np.zeros((max(num_steps, len(counts)), len(lane_ids)), np.int8)
+    observed = np.zeros(table.shape, bool)
+    table.flat[cells[last]] = states[last]
+    observed.flat[cells[last]] = True
+    return SignalTable(lane_ids=lane_ids[by_first], states=table, observed=observed,
+                       stop_points=points[first[by_first]])
 
 
 def _validity_gaps(tracks: Tracks) -> list[str]:
@@ -478,15 +587,31 @@ def decode_scenario(data: bytes, source: str = "<bytes>", index: int = 0) -> Sce
     if not proto.timestamps_seconds and not proto.tracks and not proto.map_features:
         raise RecordError(source, index, "not a Scenario proto: no timestamps, tracks or map features")
     try:
-        return _from_proto(proto, source, index)
+        return _from_proto(proto, data, source, index)
     except ValueError as err:
         raise RecordError(source, index, f"scenario {proto.scenario_id!r}: {err}") from None
 
 
-def _from_proto(proto: pb.Scenario, source: str, index: int) -> Scenario:
+@contextmanager
+def _gc_paused() -> Iterator[None]:
+    """The cyclic collector off meanwhile: a decode makes thousands of acyclic objects, and the collections
+    they would set off (some 10% of the decode) find nothing to free."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
+@_gc_paused()
+def _from_proto(proto: pb.Scenario, data: bytes, source: str, index: int) -> Scenario:
+    """The typed Scenario of ``proto``, parsed from ``data``, whose bytes the bulk readers read."""
     where = f"{source}: record {index}"
+    view = _VIEWS["Scenario"].FromString(data)
     num_steps = len(proto.timestamps_seconds)
-    tracks = _tracks(proto, num_steps)
+    tracks = _tracks(proto, view.tracks, num_steps)
     n = tracks.num_tracks
     if proto.HasField("sdc_track_index") and not 0 <= proto.sdc_track_index < n:
         raise ValueError(f"sdc_track_index {proto.sdc_track_index} out of range for {n} tracks")
@@ -496,9 +621,9 @@ def _from_proto(proto: pb.Scenario, source: str, index: int) -> Scenario:
     if not 0 <= proto.current_time_index < max(num_steps, 1):
         raise ValueError(f"current_time_index {proto.current_time_index} out of range for {num_steps} steps")
 
-    lanes, road_lines, road_edges, stop_signs, polygons, order = _map_features(proto)
+    lanes, road_lines, road_edges, stop_signs, polygons, order = _map_features(proto, view.map_features)
     issues = [f"{where}: {msg}" for msg in _map_issues(lanes, stop_signs) + _validity_gaps(tracks)]
-    signals = _signals(proto, num_steps)
+    signals = _signals(proto, view.dynamic_map_states.lane_states, num_steps)
     issues += [f"{where}: traffic signal on missing lane {lid}" for lid in signals.lane_ids if lid not in lanes]
     return Scenario(
         scenario_id=proto.scenario_id,
@@ -516,52 +641,62 @@ def _from_proto(proto: pb.Scenario, source: str, index: int) -> Scenario:
     )
 
 
-def _map_features(proto: pb.Scenario) -> tuple[dict[int, Lane], dict[int, RoadLine], dict[int, RoadEdge],
-                                               dict[int, StopSign], dict[str, dict[int, PolygonFeature]],
-                                               list[tuple[str, int]]]:
-    """Lanes, road lines, road edges, stop signs, polygons by kind, and the (kind, id) order of the record."""
-    order: list[tuple[str, int]] = []
-    parts: list[tuple[str, int, Message]] = []
-    for feature in proto.map_features:
-        kind = feature.WhichOneof("feature_data")
-        order.append((kind or "", feature.id))
-        if kind:
-            parts.append((kind, feature.id, getattr(feature, kind)))
-    # Points and lane links are read in bulk, then handed out in feature order.
-    shaped = [(kind, msg, getattr(msg, _SHAPES[kind][0])) for kind, _, msg in parts if kind in _SHAPES]
-    blobs = [msg.SerializeToString() for _, msg, _ in shaped]
-    polylines = _polylines(blobs, [_SHAPES[kind][1] for kind, _, _ in shaped], [len(p) for _, _, p in shaped])
-    if polylines is None:
-        polylines = [_points(points) for _, _, points in shaped]
-    lane_msgs = [msg for kind, msg, _ in shaped if kind == "lane"]
-    links = _lane_link_table(lane_msgs, [blob for (kind, _, _), blob in zip(shaped, blobs, strict=True)
-                                         if kind == "lane"])
-    if links is None:
-        links = [_lane_links(lc) for lc in lane_msgs]
-    next_polyline, next_links = iter(polylines), iter(links)
+def _feature_payloads(kinds: Sequence[str], data: Message) -> list[bytes] | None:
+    """The payload of each map feature's oneof field (``kinds``: of the features that have one, in order).
 
-    lanes: dict[int, Lane] = {}
-    road_lines: dict[int, RoadLine] = {}
-    road_edges: dict[int, RoadEdge] = {}
-    stop_signs: dict[int, StopSign] = {}
-    polygons: dict[str, dict[int, PolygonFeature]] = {k: {} for k in _POLYGON_KINDS}
-    for kind, fid, msg in parts:
-        if kind == "lane":
-            left_n, right_n, left_b, right_b = next(next_links)
-            lanes[fid] = Lane(
-                id=fid, polyline=next(next_polyline), type=msg.type, speed_limit_mph=msg.speed_limit_mph,
-                interpolating=msg.interpolating, entry_lanes=tuple(msg.entry_lanes), exit_lanes=tuple(msg.exit_lanes),
-                left_neighbors=left_n, right_neighbors=right_n, left_boundaries=left_b, right_boundaries=right_b,
-            )
-        elif kind == "road_line":
-            road_lines[fid] = RoadLine(fid, msg.type, next(next_polyline))
-        elif kind == "road_edge":
-            road_edges[fid] = RoadEdge(fid, msg.type, next(next_polyline))
-        elif kind == "stop_sign":
-            p = msg.position
-            stop_signs[fid] = StopSign(fid, tuple(msg.lane), np.array([p.x, p.y, p.z]))
-        else:
-            polygons[kind][fid] = PolygonFeature(fid, next(next_polyline))
+    Read from the FeatureData view; None unless each feature holds just that one entry of the oneof (the
+    parser merges a repeated entry into the first and lets a later one of another kind replace it).
+    """
+    payloads = {kind: getattr(data, kind) for kind in _KINDS}
+    if sum(map(len, payloads.values())) != len(kinds):
+        return None
+    entries = {kind: iter(entries) for kind, entries in payloads.items()}
+    return [next(entries[kind]) for kind in kinds]
+
+
+def _map_features(proto: pb.Scenario, feature_data: Message) -> tuple[
+        dict[int, Lane], dict[int, RoadLine], dict[int, RoadEdge], dict[int, StopSign],
+        dict[str, dict[int, PolygonFeature]], list[tuple[str, int]]]:
+    """Lanes, road lines, road edges, stop signs, polygons by kind, and the (kind, id) order of the record."""
+    features = proto.map_features
+    kinds, ids = list(map(_FEATURE_KIND, features)), list(map(_ID, features))
+    order = [(kind or "", fid) for kind, fid in zip(kinds, ids, strict=True)]
+    parts = [(kind, fid, getattr(feature, kind)) for feature, kind, fid in zip(features, kinds, ids, strict=True)
+             if kind]
+    payloads = _feature_payloads([kind for kind, _, _ in parts], feature_data)
+    if payloads is None:
+        payloads = [msg.SerializeToString() for _, _, msg in parts]
+    # Points are read in bulk, then handed out by kind in feature order.
+    shaped = [(kind, fid, msg, blob) for (kind, fid, msg), blob in zip(parts, payloads, strict=True)
+              if kind in _SHAPES]
+    points = [getattr(msg, _SHAPES[kind][0]) for kind, _, msg, _ in shaped]
+    polylines = _polylines([blob for *_, blob in shaped], [_SHAPES[kind][1] for kind, *_ in shaped],
+                           list(map(len, points)))
+    if polylines is None:
+        polylines = list(map(_points, points))
+    by_kind: dict[str, tuple[list, list, list, list]] = {kind: ([], [], [], []) for kind in _SHAPES}
+    for (kind, fid, msg, blob), polyline in zip(shaped, polylines, strict=True):
+        for column, value in zip(by_kind[kind], (fid, msg, blob, polyline), strict=True):
+            column.append(value)
+
+    lane_ids, lane_msgs, lane_blobs, lane_lines = by_kind["lane"]
+    links = _lane_link_table(lane_msgs, lane_blobs)
+    if links is None:
+        links = list(map(_lane_links, lane_msgs))
+    types, speeds, interpolating, entries, exits = _transpose(list(map(_LANE_VALUES, lane_msgs)), 5)
+    lanes = dict(zip(lane_ids, _build(Lane, lane_ids, lane_lines, types, speeds, interpolating,
+                                      list(map(tuple, entries)), list(map(tuple, exits)), *_transpose(links, 4)),
+                     strict=True))
+    line_ids, line_msgs, _, line_points = by_kind["road_line"]
+    road_lines = dict(zip(line_ids, _build(RoadLine, line_ids, [m.type for m in line_msgs], line_points),
+                          strict=True))
+    edge_ids, edge_msgs, _, edge_points = by_kind["road_edge"]
+    road_edges = dict(zip(edge_ids, _build(RoadEdge, edge_ids, [m.type for m in edge_msgs], edge_points),
+                          strict=True))
+    polygons = {kind: dict(zip(by_kind[kind][0], _build(PolygonFeature, by_kind[kind][0], by_kind[kind][3]),
+                               strict=True)) for kind in _POLYGON_KINDS}
+    stop_signs = {fid: StopSign(fid, tuple(msg.lane), np.array(_XYZ(msg.position)))
+                  for kind, fid, msg in parts if kind == "stop_sign"}
     return lanes, road_lines, road_edges, stop_signs, polygons, order
 
 

@@ -2,6 +2,7 @@
 
 Everything here is plain data: arrays keep WOMD's own units and frame (metres, radians
 counter-clockwise from +x, 10 Hz steps). Map features are keyed by their WOMD feature id.
+The map feature types are slotted: the decoder sets their slots directly, thousands per scenario.
 """
 
 from __future__ import annotations
@@ -89,7 +90,7 @@ class Tracks:
         return int(hits[0])
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class BoundarySegment:
     lane_start_index: int
     lane_end_index: int
@@ -97,7 +98,7 @@ class BoundarySegment:
     boundary_type: int  # RoadLineType
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class LaneNeighbor:
     feature_id: int
     self_start_index: int
@@ -107,7 +108,7 @@ class LaneNeighbor:
     boundaries: tuple[BoundarySegment, ...] = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Lane:
     id: int
     polyline: np.ndarray  # (P, 3) float64
@@ -122,14 +123,14 @@ class Lane:
     right_boundaries: tuple[BoundarySegment, ...] = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RoadLine:
     id: int
     type: int  # RoadLineType
     polyline: np.ndarray  # (P, 3) float64
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RoadEdge:
     id: int
     type: int  # RoadEdgeType
@@ -143,7 +144,7 @@ class StopSign:
     position: np.ndarray  # (3,) float64
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PolygonFeature:
     """A crosswalk, speed bump or driveway."""
 
