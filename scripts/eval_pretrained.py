@@ -22,6 +22,7 @@ from scorp_sumo.dynamics import from_frame
 from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
 from scorp_sumo.planner import Planner
 from scorp_sumo.scene import build_context
+from scorp_sumo.sim.background import BACKGROUNDS
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.train.data import BundleDataset, bundle_folders, scene_config
 
@@ -48,11 +49,11 @@ def open_loop(planner: Planner, folders: list[Path], samples: int) -> tuple[floa
     return torch.cat(err_p).mean().item(), torch.cat(err_cv).mean().item()
 
 
-def episode(planner: Planner, folder: Path, seed: int) -> dict[str, float]:
+def episode(planner: Planner, folder: Path, seed: int, background: str) -> dict[str, float]:
     """One closed-loop episode; the metrics of scorp_sumo.metrics.episode_metrics."""
     cfg = planner.config
     config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=8.0,
-                       polyline_points=cfg.num_points)
+                       polyline_points=cfg.num_points, background=background)
     scene = scene_config(cfg)
     with CoSim(ScenarioSource.from_bundle(folder), config) as sim:
         snap = sim.reset()
@@ -98,6 +99,8 @@ def main() -> None:
     parser.add_argument("--bundles", type=Path, default=ROOT / "runs/make_checkpoint/held_out")
     parser.add_argument("--samples", type=int, default=4, help="plans averaged per scene for the open-loop ADE")
     parser.add_argument("--episodes", type=int, default=12, help="closed-loop episodes (held-out bundles)")
+    parser.add_argument("--background", choices=BACKGROUNDS, default=SimConfig.background,
+                        help="what the bundles' routed vehicles do (SimConfig.background)")
     args = parser.parse_args()
     torch.set_num_threads(2)
     planner = Planner.from_checkpoint(args.checkpoint)
@@ -107,7 +110,7 @@ def main() -> None:
     ade_p, ade_cv = open_loop(planner, folders, args.samples)
     print(f"open loop, {len(folders)} held-out windows, {planner.config.plan_steps} steps: ADE planner "
           f"{ade_p:.3f} m, constant velocity {ade_cv:.3f} m, ratio {ade_p / ade_cv:.3f}")
-    rows = [episode(planner, f, i) for i, f in enumerate(folders[: args.episodes])]
+    rows = [episode(planner, f, i, args.background) for i, f in enumerate(folders[: args.episodes])]
     agg = aggregate(rows)
     print(f"closed loop, {len(rows)} episodes of 8 s, replanning at 1 Hz: "
           f"{format_aggregate({k: agg[k] for k in ('CR', 'OR', 'AS')})}")

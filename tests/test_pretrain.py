@@ -121,7 +121,7 @@ def test_cli_parser(tmp_path) -> None:
     import argparse
 
     parser = argparse.ArgumentParser()
-    add_pretrain_parser(parser.add_subparsers(dest="command"))
+    add_pretrain_parser(parser.add_subparsers(dest="command"), "imitation pre-training")
     args = parser.parse_args(["pretrain", "--preset", "small", "--steps", "5", "--no-adaln", "--out", str(tmp_path)])
     assert args.func.__name__ == "_cmd_pretrain" and args.steps == 5 and args.adaln is False
     assert args.warmup_steps is None and args.resume is None
