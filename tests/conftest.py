@@ -21,6 +21,17 @@ def real_record() -> Path:
     return REAL_WOMD
 
 
+@pytest.fixture(scope="session")
+def real_bundle(tmp_path_factory: pytest.TempPathFactory, real_record: Path) -> Path:
+    """The real record converted once per session (tests read it, none writes into it)."""
+    from converters.convert import Configs, convert_all
+
+    out = tmp_path_factory.mktemp("real-bundle")
+    (outcome,) = convert_all([real_record], out, Configs())
+    assert outcome.status == "converted", outcome.message
+    return out / outcome.folder
+
+
 @pytest.fixture(scope="module")
 def one_thread():
     """One intra-op torch thread: on a shared 2-core machine, OpenMP spin-waiting makes 2 threads ~10x slower."""

@@ -28,15 +28,6 @@ def bundles(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return {Path(o.source).stem: out / o.folder for o in outcomes}
 
 
-@pytest.fixture(scope="module")
-def real_bundle(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest) -> Path:
-    record = request.getfixturevalue("real_record")
-    out = tmp_path_factory.mktemp("background-real")
-    (outcome,) = convert_all([record], out, Configs())
-    assert outcome.status == "converted", outcome.message
-    return out / outcome.folder
-
-
 @pytest.mark.parametrize("name", [*SYNTHETIC, "real"])
 def test_undisturbed_log_mode_tracks_the_log(bundles: dict[str, Path], request: pytest.FixtureRequest,
                                               name: str) -> None:

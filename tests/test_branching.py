@@ -31,15 +31,6 @@ def converted(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     return {"four_way": out / outcomes[0].folder}
 
 
-@pytest.fixture(scope="module")
-def real_bundle(tmp_path_factory: pytest.TempPathFactory, request: pytest.FixtureRequest) -> Path:
-    record = request.getfixturevalue("real_record")
-    out = tmp_path_factory.mktemp("real-bundle")
-    (outcome,) = convert_all([record], out, Configs())
-    assert outcome.status == "converted", outcome.message
-    return out / outcome.folder
-
-
 SCENARIOS = [*RANDOM, "womd:four_way", "womd:real"]
 
 
