@@ -118,7 +118,7 @@ def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
 
 # --- bulk wire readers against the field-by-field path ----------------------------------------------
 
-BULK_READERS = ("_state_table", "_polylines", "_lane_link_table", "_lane_state_table")
+BULK_READERS = ("_state_table", "_polylines", "_lane_tails", "_lane_state_table")
 FIELD_BY_FIELD = ("_state_rows", "_points", "_lane_links", "_lane_state_rows")
 
 
@@ -228,6 +228,37 @@ def unset_neighbor_field(proto: pb.Scenario) -> None:
     lanes_with(proto, "right_neighbors")[-1].right_neighbors[0].ClearField("neighbor_start_index")
 
 
+def unset_boundary_field(proto: pb.Scenario) -> None:
+    lanes_with(proto, "right_boundaries")[0].right_boundaries[0].ClearField("lane_end_index")
+
+
+def unset_field_in_the_last_boundary(proto: pb.Scenario) -> None:
+    lanes_with(proto, "right_boundaries")[-1].right_boundaries[-1].ClearField("lane_end_index")
+
+
+def boundary_tokens_shifted(proto: pb.Scenario) -> None:
+    # As many varints as fully set boundaries in all, one boundary short of two and another two more.
+    lanes_with(proto, "left_boundaries")[0].left_boundaries[0].ClearField("boundary_feature_id")
+    unknown_field = wire.key(5, 0) + wire.encode_varint(1)
+    lanes_with(proto, "right_boundaries")[-1].right_boundaries[-1].MergeFromString(unknown_field)
+
+
+def empty_neighbor(proto: pb.Scenario) -> None:
+    # Serialized empty, as the end marks of `_lane_tails` are: the marks no longer part the lanes.
+    lanes_with(proto, "left_neighbors")[0].left_neighbors.add()
+
+
+def lane_end_mark_as_entry_lane(proto: pb.Scenario) -> None:
+    lanes_with(proto, "polyline")[2].entry_lanes.append(decode._LANE_END_ID)
+
+
+def dangling_lane_references(proto: pb.Scenario) -> None:
+    lane = lanes_with(proto, "exit_lanes")[1]
+    lane.exit_lanes.append(123456)
+    lane.left_neighbors.add(feature_id=654321, self_start_index=0, self_end_index=1, neighbor_start_index=0,
+                            neighbor_end_index=1)
+
+
 def point_without_z(proto: pb.Scenario) -> None:
     lanes_with(proto, "polyline")[4].polyline[2].ClearField("z")
 
@@ -244,6 +275,12 @@ def unknown_field_in_a_point(proto: pb.Scenario) -> None:
     (unknown_boundary_type_beside_a_known_one, False),
     (segment_hidden_in_a_nested_segment, False),
     (unset_neighbor_field, False),
+    (unset_boundary_field, False),
+    (unset_field_in_the_last_boundary, False),
+    (boundary_tokens_shifted, False),
+    (empty_neighbor, False),
+    (lane_end_mark_as_entry_lane, False),
+    (dangling_lane_references, True),
     (point_without_z, False),
     (unknown_field_in_a_point, False),
 ]])
@@ -324,6 +361,27 @@ def track_id_between_states(data: bytes) -> bytes:
     return edit_field(data, 2, edit)
 
 
+def state_copy_in_an_unknown_field(data: bytes) -> bytes:
+    # Shaped as a state entry, but under field 15: stepping from state to state must not take it for one.
+    def edit(track: bytes) -> bytes:
+        fields = entries(track)
+        at = [k for k, (n, _, _) in enumerate(fields) if n == 3][3]
+        return emit([*fields[:at], (15, 2, fields[at][2]), *fields[at:]])
+    return edit_field(data, 2, edit, lambda k: k == 0)
+
+
+def unknown_group_before_the_tracks(data: bytes) -> bytes:
+    return wire.key(15, 3) + wire.key(15, 4) + data
+
+
+def overlong_key_of_a_track(data: bytes) -> bytes:
+    # The second track under a two-byte key (0x92 0x00 for field 2, wire type 2).
+    fields = entries(data)
+    at = [k for k, (n, _, _) in enumerate(fields) if n == 2][1]
+    track = fields[at][2]
+    return emit(fields[:at]) + bytes([0x92, 0x00]) + wire.encode_varint(len(track)) + track + emit(fields[at + 1:])
+
+
 def lane_in_two_entries(data: bytes) -> bytes:
     # A repeated singular message field merges: the parser joins the two halves into one lane.
     def edit(feature: bytes) -> bytes:
@@ -361,6 +419,36 @@ def five_byte_negative_int32(data: bytes) -> bytes:
     return in_lanes(data, edit)
 
 
+def boundary_type_moved_to_the_next_boundary(data: bytes) -> bytes:
+    # Two lanes' left boundaries, as many varints as two fully set ones and laid out as two fully set ones would
+    # be read in one go, but parted otherwise: the first lacks its type, the second sets its own twice.
+    taken: list | None = None
+    done = False
+
+    def edit(lane: bytes) -> bytes:
+        nonlocal taken, done
+        fields = entries(lane)
+        at = [k for k, (n, _, _) in enumerate(fields) if n == 13]
+        if not at or done:
+            return lane
+        segment = entries(fields[at[0]][2])
+        if taken is None:
+            taken = [f for f in segment if f[0] == 4]
+            segment = [f for f in segment if f[0] != 4]
+        else:
+            segment, done = taken + segment, True
+        fields[at[0]] = (13, 2, emit(segment))
+        return emit(fields)
+    return in_lanes(data, edit)
+
+
+def entry_and_exit_lanes_unpacked(data: bytes) -> bytes:
+    def edit(lane: bytes) -> bytes:
+        return emit([item for n, w, v in entries(lane)
+                     for item in ([(n, 0, x) for x in wire.varints([(w, v)])] if n in (9, 10) else [(n, w, v)])])
+    return in_lanes(data, edit)
+
+
 def lane_state_fields_reversed(data: bytes) -> bytes:
     return edit_field(data, 7, lambda step: edit_field(step, 1, reversed_fields))
 
@@ -393,12 +481,17 @@ def lane_state_with_wide_lane_id(data: bytes) -> bytes:
     (states_reversed, True),
     (track_id_after_states, True),
     (track_id_between_states, False),
+    (state_copy_in_an_unknown_field, False),
+    (unknown_group_before_the_tracks, False),
+    (overlong_key_of_a_track, False),
     (lane_in_two_entries, True),
     (lane_replaced_by_road_line, True),
     (lane_fields_reversed, True),
     (lane_points_interleaved, False),
     (overlong_varint_in_a_segment, False),
     (five_byte_negative_int32, False),
+    (entry_and_exit_lanes_unpacked, True),
+    (boundary_type_moved_to_the_next_boundary, False),
     (lane_state_fields_reversed, False),
     (unknown_signal_state, False),
     (unknown_field_in_a_lane_state, False),
@@ -425,6 +518,25 @@ def test_unusual_record_bytes_change_the_scenario() -> None:
     assert base.signals.states[3].any()
     assert (decode_scenario(lane_state_with_wide_lane_id(data)).signals.lane_ids == 2**62 + 5).all()
     assert np.array_equal(decode_scenario(lane_in_two_entries(data)).lanes[lane_id].polyline, lane.polyline)
+
+
+def test_edits_to_lane_links_change_the_scenario() -> None:
+    """The lane edits above are read as the parser reads them: the end marks of `_lane_tails` stay apart from a
+    lane's own entries, and dangling references are reported."""
+    proto = four_way()
+    lane_end_mark_as_entry_lane(proto)
+    lanes = decode_scenario(proto.SerializeToString()).lanes.values()
+    assert [lane.entry_lanes[-1] for lane in lanes if decode._LANE_END_ID in lane.entry_lanes] == [decode._LANE_END_ID]
+    proto = four_way()
+    dangling_lane_references(proto)
+    issues = "\n".join(decode_scenario(proto.SerializeToString()).issues)
+    assert "exit_lanes references missing lane 123456" in issues
+    assert "left_neighbors references missing lane 654321" in issues
+    data = TFRecordFile(BUNDLED_WOMD / "four_way.tfrecord").read(0)
+    unpacked = entry_and_exit_lanes_unpacked(data)
+    refs = [[(lane.entry_lanes, lane.exit_lanes) for lane in decode_scenario(record).lanes.values()]
+            for record in (data, unpacked)]
+    assert unpacked != data and refs[0] == refs[1] and any(entries or exits for entries, exits in refs[0])
 
 
 def test_decode_leaves_the_collector_as_it_was() -> None:

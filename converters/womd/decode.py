@@ -7,9 +7,9 @@ non-fatal oddities (single-point lanes, dangling lane references, validity gaps)
 Reading a parsed proto attribute by attribute (about 0.1 µs each) made typed conversion some 25x the
 parse of a real scenario, so its bulk (track states, map points, lane neighbours and boundaries, signal
 reports) is read with numpy from the record's own bytes instead. View messages (`_VIEWS`) hand over those
-sub-messages' wire bytes, located by the C parser; they may be laid out in any valid way, so each bulk
-reader checks every byte it relies on: where a check fails it returns None and the caller reads that part
-field by field, with the same result.
+sub-messages' wire bytes, located by the C parser (all lanes' entry and exit lanes and links in one parse,
+parted by end marks); they may be laid out in any valid way, so each bulk reader checks every byte it relies
+on: where a check fails it returns None and the caller reads that part field by field, with the same result.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from collections import deque
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import fields
-from itertools import accumulate, repeat
+from itertools import accumulate, chain, repeat
 from operator import attrgetter, methodcaller
 from pathlib import Path
 from typing import TypeVar
@@ -30,7 +30,7 @@ import numpy as np
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 from google.protobuf.descriptor import FieldDescriptor
 from google.protobuf.message import DecodeError, Message
-from numpy.lib.stride_tricks import sliding_window_view
+from numpy.lib.stride_tricks import as_strided, sliding_window_view
 
 from converters.errors import RecordError
 from converters.womd.proto import scenario_pb2 as pb
@@ -55,7 +55,7 @@ _STATE_FIELDS = ("center_x", "center_y", "center_z", "length", "width", "height"
 _POLYGON_KINDS = ("crosswalk", "speed_bump", "driveway")
 _STATE_VALUES = attrgetter(*_STATE_FIELDS)  # one C call a state instead of ten getattr
 _XYZ = attrgetter("x", "y", "z")
-_LANE_VALUES = attrgetter("type", "speed_limit_mph", "interpolating", "entry_lanes", "exit_lanes")
+_LANE_SCALARS = attrgetter("type", "speed_limit_mph", "interpolating")
 _FEATURE_KIND = methodcaller("WhichOneof", "feature_data")
 _ID = attrgetter("id")
 
@@ -112,7 +112,7 @@ def _transpose(rows: Sequence[Sequence], width: int) -> list[list]:
 def _split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
     """``items`` cut into consecutive tuples of ``counts`` items each."""
     ends = list(accumulate(counts))
-    return [tuple(items[a:b]) for a, b in zip([0, *ends], ends, strict=False)]
+    return list(map(tuple(items).__getitem__, map(slice, [0, *ends], ends)))  # slices of a tuple are tuples
 
 
 # --- field-by-field readers (the reference, and the fallback of the bulk readers) ------------------------
@@ -165,10 +165,10 @@ def _lane_state_rows(proto: pb.Scenario) -> tuple[np.ndarray, np.ndarray, np.nda
 def _views(specs: dict[str, tuple[type[Message], dict[str, str | None]]]) -> dict[str, type[Message]]:
     """Message classes that read chosen fields of WOMD messages as their wire bytes, located by the C parser.
 
-    ``specs``: view name → (the message it reads, {field: None or a view name}). None reads the field as
-    repeated bytes: each entry's payload, in record order. A view name reads it as that view, one singular
-    message: protobuf merges every entry into it, which parses their payloads concatenated, so the repeated
-    bytes of that view collect the payloads of all entries, in record order.
+    ``specs``: view name → (the message it reads, {field: None, "own" or a view name}). None reads the field as
+    repeated bytes: each entry's payload, in record order; "own" reads a repeated scalar field as it is. A view
+    name reads it as that view, one singular message: protobuf merges every entry into it, which parses their
+    payloads concatenated, so the repeated bytes of that view collect the payloads of all entries, in record order.
     """
     file = descriptor_pb2.FileDescriptorProto(name="scorp_bytes_view.proto", package="scorp_bytes_view",
                                               syntax="proto2")
@@ -179,6 +179,9 @@ def _views(specs: dict[str, tuple[type[Message], dict[str, str | None]]]) -> dic
             number = message.DESCRIPTOR.fields_by_name[field].number
             if of is None:
                 view.field.add(name=field, number=number, type=kind.TYPE_BYTES, label=kind.LABEL_REPEATED)
+            elif of == "own":
+                view.field.add(name=field, number=number, type=message.DESCRIPTOR.fields_by_name[field].type,
+                               label=kind.LABEL_REPEATED)
             else:
                 view.field.add(name=field, number=number, type=kind.TYPE_MESSAGE, label=kind.LABEL_OPTIONAL,
                                type_name=f".scorp_bytes_view.{of}")
@@ -190,12 +193,15 @@ def _views(specs: dict[str, tuple[type[Message], dict[str, str | None]]]) -> dic
 
 _KINDS = ("lane", "road_line", "road_edge", "stop_sign", *_POLYGON_KINDS)
 _LINK_FIELDS = ("left_neighbors", "right_neighbors", "left_boundaries", "right_boundaries")
-_LINKS = attrgetter(*_LINK_FIELDS)
+_LANE_TAIL = attrgetter("entry_lanes", "exit_lanes", *_LINK_FIELDS)
+_ENTRY_LANES, _EXIT_LANES = attrgetter("entry_lanes"), attrgetter("exit_lanes")
+_LEFT_NEIGHBORS, _RIGHT_NEIGHBORS = attrgetter("left_neighbors"), attrgetter("right_neighbors")
+_FEATURE_ID = attrgetter("feature_id")
 _VIEWS = _views({
-    "Scenario": (pb.Scenario, {"tracks": None, "dynamic_map_states": "LaneStates", "map_features": "FeatureData"}),
+    "Scenario": (pb.Scenario, {"dynamic_map_states": "LaneStates", "map_features": "FeatureData"}),
     "LaneStates": (pb.DynamicMapState, {"lane_states": None}),
     "FeatureData": (pb.MapFeature, dict.fromkeys(_KINDS)),
-    "LaneLinks": (pb.LaneCenter, dict.fromkeys(_LINK_FIELDS)),
+    "LaneTail": (pb.LaneCenter, {"entry_lanes": "own", "exit_lanes": "own", **dict.fromkeys(_LINK_FIELDS)}),
 })
 
 # numpy dtype of the payload of each supported scalar type; a bool is a varint, one byte when canonical.
@@ -221,6 +227,7 @@ def _columns(message: type[Message], names: Sequence[str]) -> dict[int, tuple[in
 
 _STATE_COLUMNS = _columns(pb.ObjectState, _STATE_FIELDS)
 _STATES_KEY = _key(pb.Track, "states", 2)
+_TRACKS_KEY = _key(pb.Scenario, "tracks", 2)
 _POINT_SIZE = 3 * 9  # x, y and z, each a key byte and a double
 # A polyline entry holding such a point: its key byte, its length byte, then the point.
 _POINT_ENTRY = np.dtype([("key", "u1"), ("size", "u1"), ("x_key", "u1"), ("x", "<f8"), ("y_key", "u1"), ("y", "<f8"),
@@ -238,25 +245,46 @@ _SCALAR_RUN = re.compile(b"(?:%s[\\x80-\\xff]{0,9}[\\x00-\\x7f]|%s[\\x00-\\xff]{
                          % (_key_class(0), _key_class(1), _key_class(5)))
 
 
+def _skip_field(data: bytes, pos: int) -> int:
+    """Where the field at ``pos`` ends; -1 for a group (not skipped here)."""
+    tag, pos = _read_varint(data, pos) if data[pos] & 0x80 else (data[pos], pos + 1)
+    wire_type = tag & 7
+    if wire_type == 0:
+        return _read_varint(data, pos)[1]
+    if wire_type == 2:
+        size, pos = _read_varint(data, pos)
+        return pos + size
+    return pos + 8 if wire_type == 1 else pos + 4 if wire_type == 5 else -1
+
+
 def _field_offset(data: bytes, key: int, start: int, end: int) -> int | None:
     """Offset of the first field with the one-byte length-delimited ``key`` in the message data[start:end]."""
     pos = _SCALAR_RUN.match(data, start, end).end()
-    while pos < end:
-        tag = data[pos]
-        if tag == key:
+    while 0 <= pos < end:
+        if data[pos] == key:
             return pos
-        tag, pos = _read_varint(data, pos) if tag & 0x80 else (tag, pos + 1)
-        wire_type = tag & 7
-        if wire_type == 0:
-            _, pos = _read_varint(data, pos)
-        elif wire_type == 2:
-            size, pos = _read_varint(data, pos)
-            pos += size
-        elif wire_type in (1, 5):
-            pos += 8 if wire_type == 1 else 4
-        else:
-            return None
+        pos = _skip_field(data, pos)
     return None
+
+
+def _entry_spans(data: bytes, key: int, count: int) -> list[tuple[int, int]] | None:
+    """Payload (start, end) of the first ``count`` fields with the one-byte length-delimited ``key`` in the message
+    ``data``, walked field by field up to the last of them (mostly a few steps: runs of scalars are skipped in C);
+    None where there are fewer."""
+    spans = []
+    pos = 0
+    try:
+        while len(spans) < count:
+            pos = _SCALAR_RUN.match(data, pos).end()
+            if data[pos] == key:
+                size, start = _read_varint(data, pos + 1)
+                spans.append((start, start + size))
+            pos = _skip_field(data, pos)
+            if pos < 0:
+                return None
+    except IndexError:  # the end of the message, before ``count`` of them
+        return None
+    return spans
 
 
 def _records(buf: np.ndarray, dtype: np.dtype, offsets: np.ndarray) -> np.ndarray:
@@ -266,33 +294,32 @@ def _records(buf: np.ndarray, dtype: np.dtype, offsets: np.ndarray) -> np.ndarra
     return sliding_window_view(buf, dtype.itemsize)[offsets].view(dtype)[:, 0]
 
 
-def _layout(data: bytes, start: int, end: int, columns: dict[int, tuple[int, str]]) -> list[tuple[int, int, str]]:
+def _layout(data: bytes, columns: dict[int, tuple[int, str]]) -> list[tuple[int, int, str]]:
     """[(key offset, column, dtype)] of one flat message, walked field by field; [] on any other field or a repeat."""
     fields: list[tuple[int, int, str]] = []
-    pos = start
-    while pos < end:
+    pos = 0
+    while pos < len(data):
         column, dtype = columns.get(data[pos], (-1, ""))
         if column < 0 or any(c == column for _, c, _ in fields):
             return []
-        fields.append((pos - start, column, dtype))
+        fields.append((pos, column, dtype))
         pos += 1 + _PAYLOAD_SIZE[dtype]
-    return fields if pos == end else []
+    return fields if pos == len(data) else []
 
 
-def _flat_table(data: bytes, starts: np.ndarray, sizes: np.ndarray,
+def _flat_table(buf: np.ndarray, starts: np.ndarray, sizes: np.ndarray,
                 columns: dict[int, tuple[int, str]]) -> np.ndarray | None:
-    """(R, C) float64 fields of R serialized flat messages (absent fields are 0); None if one is not flat.
+    """(C, R) float64 fields of R serialized flat messages (absent fields are 0); None if one is not flat.
 
     Messages are read a layout at a time: the first one left is walked in Python, then every message of
     its size with the same key bytes at the same offsets (and one-byte bools) is read with that layout as
-    a numpy structured array.
+    a numpy structured array, its columns written at once.
     """
-    buf = np.frombuffer(data, np.uint8)
-    table = np.zeros((len(starts), len(columns)), np.float64)
+    table = np.zeros((len(columns), len(starts)), np.float64)
     todo = np.flatnonzero(sizes)  # empty messages keep their zeros
     while todo.size:
         start, size = int(starts[todo[0]]), int(sizes[todo[0]])
-        layout = _layout(data, start, start + size, columns)
+        layout = _layout(buf[start:start + size].tobytes(), columns)
         if not layout:
             return None
         record = np.dtype({
@@ -302,47 +329,53 @@ def _flat_table(data: bytes, starts: np.ndarray, sizes: np.ndarray,
             "itemsize": size,
         })
         picked = sizes[todo] == size
-        fields = _records(buf, record, starts[todo[picked]])
-        same = np.ones(len(fields), bool)
-        for offset, column, dtype in layout:
-            same &= fields[f"k{column}"] == data[start + offset]
-            if dtype == "u1":
-                same &= fields[f"v{column}"] < 0x80
+        raw = sliding_window_view(buf, size)[starts[todo[picked]]]
+        # The same key bytes at the same offsets, and one-byte bools, checked for all of them at once.
+        keys = [offset for offset, _, _ in layout]
+        same = (raw[:, keys] == buf[start + np.array(keys)]).all(axis=1)
+        bools = [offset + 1 for offset, _, dtype in layout if dtype == "u1"]
+        if bools:
+            same &= (raw[:, bools] < 0x80).all(axis=1)
+        fields = raw.view(record)[:, 0]
         picked[picked] = same
         if not same.all():
             fields = fields[same]
+        rows = todo[picked]
+        # Column by column, all of a layout's messages at once (at once in place where they are all of them).
+        target = slice(None) if len(rows) == len(starts) else rows
         for _, column, _ in layout:
-            table[todo[picked], column] = fields[f"v{column}"]
+            table[column, target] = fields[f"v{column}"]
         todo = todo[~picked]
     return table
 
 
-def _state_table(blobs: Sequence[bytes], num_steps: int) -> np.ndarray | None:
-    """`_state_rows` read from the serialized tracks; None if they are not laid out as checked here."""
-    data = b"".join(blobs)
-    ends = list(accumulate(map(len, blobs)))
-    firsts = []
-    for start, end in zip([0, *ends], ends, strict=False):
-        first = _field_offset(data, _STATES_KEY, start, end)
-        if first is None:
-            return None
-        firsts.append(first)
+def _state_table(data: bytes, num_tracks: int, num_steps: int) -> np.ndarray | None:
+    """`_state_rows` read from the serialized tracks of the Scenario ``data``, field first: (10, N, S); None if they
+    are not laid out as checked here."""
+    spans = _entry_spans(data, _TRACKS_KEY, num_tracks)
+    if spans is None:
+        return None
+    firsts = [_field_offset(data, _STATES_KEY, start, end) for start, end in spans]
+    if None in firsts:
+        return None
     buf = np.frombuffer(data, np.uint8)
-    # A track's states are consecutive (key, one-byte length, payload) entries: step all tracks at once.
-    keys = np.empty((num_steps, len(blobs)), np.int64)
-    pos = np.array(firsts, np.int64)
+    # A track's states are consecutive (key, one-byte length, payload) entries: step all tracks at once, from
+    # length byte to length byte.
+    length_at = np.empty((num_steps, num_tracks), np.int64)
+    pos = np.array(firsts, np.int64) + 1
     try:
         for step in range(num_steps):
-            keys[step] = pos
-            pos += buf[pos + 1]
+            length_at[step] = pos
+            pos += buf[pos]
             pos += 2
     except IndexError:
         return None
-    if (pos > ends).any() or (buf[keys] != _STATES_KEY).any() or (buf[keys + 1] >= 0x80).any():
+    if ((pos - 1 > [end for _, end in spans]).any() or (buf[length_at - 1] != _STATES_KEY).any()
+            or (buf[length_at] >= 0x80).any()):
         return None
-    keys = keys.T.ravel()
-    table = _flat_table(data, keys + 2, buf[keys + 1].astype(np.int64), _STATE_COLUMNS)
-    return None if table is None else table.reshape(len(blobs), num_steps, len(_STATE_FIELDS))
+    length_at = length_at.T.ravel()
+    table = _flat_table(buf, length_at + 1, buf[length_at].astype(np.int64), _STATE_COLUMNS)
+    return None if table is None else table.reshape(len(_STATE_FIELDS), num_tracks, num_steps)
 
 
 def _point_entries(entries: np.ndarray, keys: np.ndarray | int) -> np.ndarray:
@@ -366,11 +399,15 @@ def _polylines(blobs: Sequence[bytes], keys: Sequence[int], counts: Sequence[int
         if first is None or first + count * _POINT_ENTRY.itemsize > len(blob):
             return None
         blocks.append(blob[first:first + count * _POINT_ENTRY.itemsize])
-    entries = np.frombuffer(b"".join(blocks), _POINT_ENTRY)
+    data = b"".join(blocks)
+    entries = np.frombuffer(data, _POINT_ENTRY)
     per_message = np.array(counts, np.int64)
     if not _point_entries(entries, np.repeat(np.array(keys, np.uint8), per_message)).all():
         return None
-    points = np.stack([entries["x"], entries["y"], entries["z"]], axis=1)
+    # x, y and z of every entry, evenly spaced, copied out in one go.
+    x = entries["x"]
+    points = as_strided(x, (len(x), 3), (x.strides[0], _POINT_ENTRY.fields["y"][1] - _POINT_ENTRY.fields["x"][1]),
+                        writeable=False).copy()
     bounds = np.cumsum(per_message).tolist()
     return [points[a:b] for a, b in zip([0, *bounds], bounds, strict=False)]
 
@@ -427,20 +464,20 @@ def _segments(rows: np.ndarray) -> list[BoundarySegment] | None:
     return _build(BoundarySegment, *values.T.tolist())
 
 
-def _segment_messages(messages: Sequence[bytes]) -> list[BoundarySegment] | None:
-    """A BoundarySegment per serialized segment; None unless each is fully set."""
-    tokens = _varints(messages)
-    if tokens is None or len(tokens[0]) != 8 * len(messages) or (tokens[1] != 8 * np.arange(len(messages))).any():
+def _link_messages(neighbors: Sequence[bytes],
+                   boundaries: Sequence[bytes]) -> tuple[list[LaneNeighbor], list[BoundarySegment]] | None:
+    """A LaneNeighbor per serialized neighbour and a BoundarySegment per serialized boundary, their varints
+    read in one go; None unless each, and each boundary of a neighbour, is fully set."""
+    tokens = _varints([*neighbors, *boundaries])
+    if tokens is None:
         return None
-    return _segments(tokens[0].reshape(-1, 8))
-
-
-def _neighbor_messages(messages: Sequence[bytes]) -> list[LaneNeighbor] | None:
-    """A LaneNeighbor per serialized neighbour; None unless each, and each of its boundaries, is fully set."""
-    tokens = _varints(messages)
-    if tokens is None or len(tokens[0]) % 10 or (tokens[1] % 10).any():
+    values, firsts = tokens
+    split = int(firsts[len(neighbors)]) if boundaries else len(values)
+    heads, own = firsts[:len(neighbors)], values[split:]
+    if (split % 10 or (heads % 10).any() or len(own) != 8 * len(boundaries)
+            or (firsts[len(neighbors):] - split != 8 * np.arange(len(boundaries))).any()):
         return None
-    rows, heads = tokens[0].reshape(-1, 10), tokens[1] // 10
+    rows, heads = values[:split].reshape(-1, 10), heads // 10
     nested = np.ones(len(rows), bool)
     nested[heads] = False
     head_values = rows[heads, 1::2].view(np.int64)
@@ -449,30 +486,58 @@ def _neighbor_messages(messages: Sequence[bytes]) -> list[LaneNeighbor] | None:
     if (not (rows[heads, ::2] == _NEIGHBOR_KEYS).all() or not (rows[nested, ::2] == _NESTED_SEGMENT_KEYS).all()
             or (rows[nested, 1] != sizes).any() or not _int32(head_values[:, 1:])):
         return None
-    segments = _segments(np.ascontiguousarray(rows[nested, 2:]))
+    segments = _segments(np.concatenate([rows[nested, 2:], own.reshape(-1, 8)]))
     if segments is None:
         return None
+    inner = len(rows) - len(heads)
     segment_counts = (np.diff(np.append(heads, len(rows))) - 1).tolist()
-    return _build(LaneNeighbor, *head_values.T.tolist(), _split(segments, segment_counts))
+    return _build(LaneNeighbor, *head_values.T.tolist(), _split(segments[:inner], segment_counts)), segments[inner:]
 
 
-def _lane_link_table(lanes: Sequence[pb.LaneCenter], blobs: Sequence[bytes]) -> list[tuple] | None:
-    """`_lane_links` of the lanes, read from the varints of their serialized neighbours and boundaries."""
-    if not lanes:
-        return []
-    # Concatenated messages parse as one, their repeated fields appended: all lanes' links in one call.
-    links = _LINKS(_VIEWS["LaneLinks"].FromString(b"".join(blobs)))
-    counts = [list(map(len, _LINKS(lane))) for lane in lanes]
-    totals = [sum(column) for column in zip(*counts, strict=True)]
-    if list(map(len, links)) != totals:
-        return None
-    neighbors = _neighbor_messages([*links[0], *links[1]])
-    segments = _segment_messages([*links[2], *links[3]])
-    if neighbors is None or segments is None:
-        return None
-    left_n, right_n, left_b, right_b = zip(*counts, strict=True)
-    return list(zip(_split(neighbors, left_n), _split(neighbors[totals[0]:], right_n),
-                    _split(segments, left_b), _split(segments[totals[2]:], right_b), strict=True))
+# Lanes are read in one parse of their payloads concatenated (a message's repeated fields are appended), each
+# followed by `_LANE_END`: an unpacked entry and exit lane _LANE_END_ID, which a lane's own must differ from, and
+# an empty entry of each link field, which a fully set neighbour or boundary never is.
+_LANE_END_ID = -0x5C0AD0E57A110000
+
+
+def _lane_end() -> bytes:
+    """`_LANE_END`: the two varint entries (_LANE_END_ID as an int64 is written), then the empty links."""
+    varint, value = bytearray(), _LANE_END_ID % (1 << 64)
+    while value >> 7:
+        varint.append(value & 0x7F | 0x80)
+        value >>= 7
+    varint.append(value)
+    return (b"".join(bytes([_key(pb.LaneCenter, name, 0)]) + varint for name in ("entry_lanes", "exit_lanes"))
+            + b"".join(bytes([_key(pb.LaneCenter, name, 2), 0]) for name in _LINK_FIELDS))
+
+
+_LANE_END = _lane_end()
+
+
+def _lane_tails(blobs: Sequence[bytes]) -> tuple[list[tuple], list[tuple], list[tuple] | None] | None:
+    """(entry_lanes, exit_lanes, `_lane_links`) of each serialized lane, the links None unless all of them are fully
+    set; None where the end marks do not part the lanes (one is among a lane's own)."""
+    view = _VIEWS["LaneTail"].FromString(_LANE_END.join([*blobs, b""]))
+    entry_lanes, exit_lanes, *links = map(list, _LANE_TAIL(view))
+    refs = []
+    for values in (entry_lanes, exit_lanes):
+        marks = np.flatnonzero(np.fromiter(values, np.int64, len(values)) == _LANE_END_ID).tolist()
+        if len(marks) != len(blobs):
+            return None
+        refs.append(list(map(tuple(values).__getitem__, map(slice, [0, *(m + 1 for m in marks)], marks))))
+    counts = []
+    for values in links:
+        marks = np.flatnonzero(np.fromiter(map(len, values), np.int64, len(values)) == 0)
+        if len(marks) != len(blobs):
+            return None
+        counts.append((np.diff(marks, prepend=-1) - 1).tolist())
+    links = [[link for link in values if link] for values in links]
+    read = _link_messages(links[0] + links[1], links[2] + links[3])
+    if read is None:
+        return (*refs, None)
+    neighbors, segments = read
+    return (*refs, list(zip(_split(neighbors, counts[0]), _split(neighbors[len(links[0]):], counts[1]),
+                            _split(segments, counts[2]), _split(segments[len(links[2]):], counts[3]), strict=True)))
 
 
 # A fully set lane state is its lane's key and varint, then this tail: the state's key and one byte,
@@ -481,7 +546,8 @@ _LANE_KEY = _key(pb.TrafficSignalLaneState, "lane", 0)
 _LANE_STATE_TAIL = np.dtype([("state_key", "u1"), ("state", "u1"), *_POINT_ENTRY.descr])
 _STATE_KEY = _key(pb.TrafficSignalLaneState, "state", 0)
 _STOP_POINT_KEY = _key(pb.TrafficSignalLaneState, "stop_point", 2)
-_SIGNAL_STATES = list(pb.TrafficSignalLaneState.State.values())  # a closed enum, as boundary_type
+# State is a closed enum, as boundary_type: whether each byte value is one of it.
+_SIGNAL_STATES = np.isin(np.arange(256), pb.TrafficSignalLaneState.State.values())
 _VARINT_SHIFTS = np.arange(0, 70, 7, dtype=np.uint64)
 
 
@@ -495,14 +561,15 @@ def _lane_state_table(blobs: Sequence[bytes]) -> tuple[np.ndarray, np.ndarray, n
         return None
     buf = np.frombuffer(b"".join(blobs), np.uint8)
     tail = _records(buf, _LANE_STATE_TAIL, ends - _LANE_STATE_TAIL.itemsize)
-    digits = buf[np.minimum(starts[:, None] + 1 + np.arange(10), len(buf) - 1)]  # the lane varint, and more
-    in_lane = np.arange(10) < lane_bytes[:, None]
-    continued = np.arange(10) < lane_bytes[:, None] - 1
+    width = np.arange(lane_bytes.max(initial=1))  # as many bytes as the longest lane varint
+    digits = buf[np.minimum(starts[:, None] + 1 + width, len(buf) - 1)]  # the lane varint, and more
+    in_lane = width < lane_bytes[:, None]
+    continued = width < lane_bytes[:, None] - 1
     if not ((buf[starts] == _LANE_KEY).all() and (tail["state_key"] == _STATE_KEY).all()
-            and np.isin(tail["state"], _SIGNAL_STATES).all() and _point_entries(tail, _STOP_POINT_KEY).all()
+            and _SIGNAL_STATES[tail["state"]].all() and _point_entries(tail, _STOP_POINT_KEY).all()
             and ((digits >= 0x80) == continued)[in_lane].all()):
         return None
-    lanes = ((digits & 0x7F).astype(np.uint64) << _VARINT_SHIFTS) * in_lane
+    lanes = ((digits & 0x7F).astype(np.uint64) << _VARINT_SHIFTS[:len(width)]) * in_lane
     points = np.stack([tail["x"], tail["y"], tail["z"]], axis=1)
     return lanes.sum(axis=1, dtype=np.uint64).view(np.int64), tail["state"].astype(np.int8), points
 
@@ -520,21 +587,21 @@ _SHAPES = {
 }
 
 
-def _tracks(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> Tracks:
+def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
     for track in proto.tracks:
         if len(track.states) != num_steps:
             raise ValueError(f"track {track.id} has {len(track.states)} states, scenario has {num_steps} timestamps")
-    table = _state_table(blobs, num_steps) if proto.tracks and num_steps else None
+    table = _state_table(data, len(proto.tracks), num_steps) if proto.tracks and num_steps else None
     if table is None:
-        table = _state_rows(proto, num_steps)
+        table = np.moveaxis(_state_rows(proto, num_steps), -1, 0)
     f32 = np.float32
     return Tracks(
         ids=np.array([t.id for t in proto.tracks], np.int64),
         object_type=np.array([t.object_type for t in proto.tracks], np.int8),
-        x=table[..., 0].copy(), y=table[..., 1].copy(), z=table[..., 2].copy(),
-        length=table[..., 3].astype(f32), width=table[..., 4].astype(f32), height=table[..., 5].astype(f32),
-        heading=table[..., 6].astype(f32), vx=table[..., 7].astype(f32), vy=table[..., 8].astype(f32),
-        valid=table[..., 9] > 0.5,
+        x=table[0].copy(), y=table[1].copy(), z=table[2].copy(),
+        length=table[3].astype(f32), width=table[4].astype(f32), height=table[5].astype(f32),
+        heading=table[6].astype(f32), vx=table[7].astype(f32), vy=table[8].astype(f32),
+        valid=table[9] > 0.5,
     )
 
 
@@ -557,6 +624,9 @@ def _signals(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> Sign
                        stop_points=points[first[by_first]])
 
 
+_OBJECT_NAMES = {member.value: member.name.lower() for member in ObjectType}
+
+
 def _validity_gaps(tracks: Tracks) -> list[str]:
     valid = tracks.valid
     if not valid.size:
@@ -565,14 +635,13 @@ def _validity_gaps(tracks: Tracks) -> list[str]:
     first = valid.argmax(axis=1)
     last = valid.shape[1] - 1 - valid[:, ::-1].argmax(axis=1)
     holes = ~valid & (steps >= first[:, None]) & (steps <= last[:, None])  # invalid between first and last valid
-    issues = []
-    for i in np.flatnonzero(valid.any(axis=1) & holes.any(axis=1)).tolist():
-        row = np.flatnonzero(holes[i])
-        code = int(tracks.object_type[i])
-        kind = ObjectType(code).name.lower() if code in ObjectType._value2member_map_ else "object"
-        issues.append(f"track {tracks.ids[i]} ({kind}) has validity gaps: {row.size} invalid steps "
-                      f"between its first and last valid step ({int(row[0])}..{int(row[-1])})")
-    return issues
+    rows = np.flatnonzero(valid.any(axis=1) & holes.any(axis=1))
+    holes = holes[rows]
+    ends = valid.shape[1] - 1 - holes[:, ::-1].argmax(axis=1)
+    found = zip(tracks.ids[rows].tolist(), tracks.object_type[rows].tolist(), holes.sum(axis=1).tolist(),
+                holes.argmax(axis=1).tolist(), ends.tolist(), strict=True)
+    return [f"track {track_id} ({_OBJECT_NAMES.get(code, 'object')}) has validity gaps: {count} invalid steps "
+            f"between its first and last valid step ({a}..{b})" for track_id, code, count, a, b in found]
 
 
 def decode_scenario(data: bytes, source: str = "<bytes>", index: int = 0) -> Scenario:
@@ -611,7 +680,7 @@ def _from_proto(proto: pb.Scenario, data: bytes, source: str, index: int) -> Sce
     where = f"{source}: record {index}"
     view = _VIEWS["Scenario"].FromString(data)
     num_steps = len(proto.timestamps_seconds)
-    tracks = _tracks(proto, view.tracks, num_steps)
+    tracks = _tracks(proto, data, num_steps)
     n = tracks.num_tracks
     if proto.HasField("sdc_track_index") and not 0 <= proto.sdc_track_index < n:
         raise ValueError(f"sdc_track_index {proto.sdc_track_index} out of range for {n} tracks")
@@ -641,17 +710,14 @@ def _from_proto(proto: pb.Scenario, data: bytes, source: str, index: int) -> Sce
     )
 
 
-def _feature_payloads(kinds: Sequence[str], data: Message) -> list[bytes] | None:
-    """The payload of each map feature's oneof field (``kinds``: of the features that have one, in order).
+def _feature_payloads(count: int, data: Message) -> dict[str, list[bytes]] | None:
+    """The payloads of the oneof fields of the ``count`` map features that have one, by kind in record order.
 
     Read from the FeatureData view; None unless each feature holds just that one entry of the oneof (the
     parser merges a repeated entry into the first and lets a later one of another kind replace it).
     """
-    payloads = {kind: getattr(data, kind) for kind in _KINDS}
-    if sum(map(len, payloads.values())) != len(kinds):
-        return None
-    entries = {kind: iter(entries) for kind, entries in payloads.items()}
-    return [next(entries[kind]) for kind in kinds]
+    payloads = {kind: list(getattr(data, kind)) for kind in _KINDS}
+    return payloads if sum(map(len, payloads.values())) == count else None
 
 
 def _map_features(proto: pb.Scenario, feature_data: Message) -> tuple[
@@ -661,54 +727,61 @@ def _map_features(proto: pb.Scenario, feature_data: Message) -> tuple[
     features = proto.map_features
     kinds, ids = list(map(_FEATURE_KIND, features)), list(map(_ID, features))
     order = [(kind or "", fid) for kind, fid in zip(kinds, ids, strict=True)]
-    parts = [(kind, fid, getattr(feature, kind)) for feature, kind, fid in zip(features, kinds, ids, strict=True)
-             if kind]
-    payloads = _feature_payloads([kind for kind, _, _ in parts], feature_data)
+    groups: dict[str, tuple[list, list]] = {kind: ([], []) for kind in _KINDS}  # ids and parsed payloads
+    for feature, kind, fid in zip(features, kinds, ids, strict=True):
+        if kind:
+            group = groups[kind]
+            group[0].append(fid)
+            group[1].append(getattr(feature, kind))
+    payloads = _feature_payloads(sum(len(fids) for fids, _ in groups.values()), feature_data)
     if payloads is None:
-        payloads = [msg.SerializeToString() for _, _, msg in parts]
-    # Points are read in bulk, then handed out by kind in feature order.
-    shaped = [(kind, fid, msg, blob) for (kind, fid, msg), blob in zip(parts, payloads, strict=True)
-              if kind in _SHAPES]
-    points = [getattr(msg, _SHAPES[kind][0]) for kind, _, msg, _ in shaped]
-    polylines = _polylines([blob for *_, blob in shaped], [_SHAPES[kind][1] for kind, *_ in shaped],
-                           list(map(len, points)))
+        payloads = {kind: [msg.SerializeToString() for msg in msgs] for kind, (_, msgs) in groups.items()}
+    # Points are read in bulk, then handed out by kind.
+    points = [getattr(msg, _SHAPES[kind][0]) for kind in _SHAPES for msg in groups[kind][1]]
+    polylines = _polylines([blob for kind in _SHAPES for blob in payloads[kind]],
+                           [_SHAPES[kind][1] for kind in _SHAPES for _ in groups[kind][0]], list(map(len, points)))
     if polylines is None:
         polylines = list(map(_points, points))
-    by_kind: dict[str, tuple[list, list, list, list]] = {kind: ([], [], [], []) for kind in _SHAPES}
-    for (kind, fid, msg, blob), polyline in zip(shaped, polylines, strict=True):
-        for column, value in zip(by_kind[kind], (fid, msg, blob, polyline), strict=True):
-            column.append(value)
+    ends = list(accumulate(len(groups[kind][0]) for kind in _SHAPES))
+    shapes = {kind: polylines[a:b] for kind, a, b in zip(_SHAPES, [0, *ends], ends, strict=False)}
 
-    lane_ids, lane_msgs, lane_blobs, lane_lines = by_kind["lane"]
-    links = _lane_link_table(lane_msgs, lane_blobs)
+    lane_ids, lane_msgs = groups["lane"]
+    tails = _lane_tails(payloads["lane"])
+    entries, exits, links = tails if tails is not None else (
+        [tuple(msg.entry_lanes) for msg in lane_msgs], [tuple(msg.exit_lanes) for msg in lane_msgs], None)
     if links is None:
         links = list(map(_lane_links, lane_msgs))
-    types, speeds, interpolating, entries, exits = _transpose(list(map(_LANE_VALUES, lane_msgs)), 5)
-    lanes = dict(zip(lane_ids, _build(Lane, lane_ids, lane_lines, types, speeds, interpolating,
-                                      list(map(tuple, entries)), list(map(tuple, exits)), *_transpose(links, 4)),
+    scalars = _transpose(list(map(_LANE_SCALARS, lane_msgs)), 3)
+    lanes = dict(zip(lane_ids, _build(Lane, lane_ids, shapes["lane"], *scalars, entries, exits, *_transpose(links, 4)),
                      strict=True))
-    line_ids, line_msgs, _, line_points = by_kind["road_line"]
-    road_lines = dict(zip(line_ids, _build(RoadLine, line_ids, [m.type for m in line_msgs], line_points),
+    line_ids, line_msgs = groups["road_line"]
+    road_lines = dict(zip(line_ids, _build(RoadLine, line_ids, [m.type for m in line_msgs], shapes["road_line"]),
                           strict=True))
-    edge_ids, edge_msgs, _, edge_points = by_kind["road_edge"]
-    road_edges = dict(zip(edge_ids, _build(RoadEdge, edge_ids, [m.type for m in edge_msgs], edge_points),
+    edge_ids, edge_msgs = groups["road_edge"]
+    road_edges = dict(zip(edge_ids, _build(RoadEdge, edge_ids, [m.type for m in edge_msgs], shapes["road_edge"]),
                           strict=True))
-    polygons = {kind: dict(zip(by_kind[kind][0], _build(PolygonFeature, by_kind[kind][0], by_kind[kind][3]),
-                               strict=True)) for kind in _POLYGON_KINDS}
+    polygons = {kind: dict(zip(groups[kind][0], _build(PolygonFeature, groups[kind][0], shapes[kind]), strict=True))
+                for kind in _POLYGON_KINDS}
     stop_signs = {fid: StopSign(fid, tuple(msg.lane), np.array(_XYZ(msg.position)))
-                  for kind, fid, msg in parts if kind == "stop_sign"}
+                  for fid, msg in zip(*groups["stop_sign"], strict=True)}
     return lanes, road_lines, road_edges, stop_signs, polygons, order
 
 
 def _map_issues(lanes: dict[int, Lane], stop_signs: dict[int, StopSign]) -> list[str]:
+    # References are looked at lane by lane only where some are missing (rarely: a set difference tells).
+    values = lanes.values()
+    referenced = set(chain.from_iterable(chain(map(_ENTRY_LANES, values), map(_EXIT_LANES, values))))
+    neighbors = chain.from_iterable(chain(map(_LEFT_NEIGHBORS, values), map(_RIGHT_NEIGHBORS, values)))
+    dangling = not referenced.union(map(_FEATURE_ID, neighbors)) <= lanes.keys()
     issues = []
-    for lane in lanes.values():
+    for lane in values:
         if len(lane.polyline) < 2:
             issues.append(f"lane {lane.id} has {len(lane.polyline)} point(s): no centreline")
-        refs = [("entry_lanes", r) for r in lane.entry_lanes] + [("exit_lanes", r) for r in lane.exit_lanes]
-        refs += [("left_neighbors", n.feature_id) for n in lane.left_neighbors]
-        refs += [("right_neighbors", n.feature_id) for n in lane.right_neighbors]
-        issues += [f"lane {lane.id} {name} references missing lane {ref}" for name, ref in refs if ref not in lanes]
+        if dangling:
+            refs = [("entry_lanes", r) for r in lane.entry_lanes] + [("exit_lanes", r) for r in lane.exit_lanes]
+            refs += [("left_neighbors", n.feature_id) for n in lane.left_neighbors]
+            refs += [("right_neighbors", n.feature_id) for n in lane.right_neighbors]
+            issues += [f"lane {lane.id} {name} references missing lane {ref}" for name, ref in refs if ref not in lanes]
     for sign in stop_signs.values():
         issues += [f"stop sign {sign.id} references missing lane {ref}" for ref in sign.lanes if ref not in lanes]
     return issues
