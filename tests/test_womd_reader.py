@@ -26,6 +26,7 @@ from converters.womd import (
 from converters.womd.proto import scenario_pb2 as pb
 from converters.womd.tfrecord import masked_crc32c
 from converters.womd.types import Scenario, Tracks
+from converters.womd.wire_readers import _LANE_END_ID
 from scorp_sumo.cli import main
 
 import wire
@@ -118,7 +119,7 @@ def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
 
 # --- bulk wire readers against the field-by-field path ----------------------------------------------
 
-BULK_READERS = ("_state_table", "_polylines", "_lane_tails", "_lane_state_table")
+BULK_READERS = ("state_table", "polylines", "lane_tails", "lane_state_table")
 FIELD_BY_FIELD = ("_state_rows", "_points", "_lane_links", "_lane_state_rows")
 
 
@@ -244,12 +245,12 @@ def boundary_tokens_shifted(proto: pb.Scenario) -> None:
 
 
 def empty_neighbor(proto: pb.Scenario) -> None:
-    # Serialized empty, as the end marks of `_lane_tails` are: the marks no longer part the lanes.
+    # Serialized empty, as the end marks of `wire_readers.lane_tails` are: the marks no longer part the lanes.
     lanes_with(proto, "left_neighbors")[0].left_neighbors.add()
 
 
 def lane_end_mark_as_entry_lane(proto: pb.Scenario) -> None:
-    lanes_with(proto, "polyline")[2].entry_lanes.append(decode._LANE_END_ID)
+    lanes_with(proto, "polyline")[2].entry_lanes.append(_LANE_END_ID)
 
 
 def dangling_lane_references(proto: pb.Scenario) -> None:
@@ -521,12 +522,12 @@ def test_unusual_record_bytes_change_the_scenario() -> None:
 
 
 def test_edits_to_lane_links_change_the_scenario() -> None:
-    """The lane edits above are read as the parser reads them: the end marks of `_lane_tails` stay apart from a
-    lane's own entries, and dangling references are reported."""
+    """The lane edits above are read as the parser reads them: the end marks of `wire_readers.lane_tails` stay
+    apart from a lane's own entries, and dangling references are reported."""
     proto = four_way()
     lane_end_mark_as_entry_lane(proto)
     lanes = decode_scenario(proto.SerializeToString()).lanes.values()
-    assert [lane.entry_lanes[-1] for lane in lanes if decode._LANE_END_ID in lane.entry_lanes] == [decode._LANE_END_ID]
+    assert [lane.entry_lanes[-1] for lane in lanes if _LANE_END_ID in lane.entry_lanes] == [_LANE_END_ID]
     proto = four_way()
     dangling_lane_references(proto)
     issues = "\n".join(decode_scenario(proto.SerializeToString()).issues)

@@ -4,33 +4,23 @@
 non-fatal oddities (single-point lanes, dangling lane references, validity gaps) in
 `Scenario.issues`, each naming the file and record.
 
-Reading a parsed proto attribute by attribute (about 0.1 µs each) made typed conversion some 25x the
-parse of a real scenario, so its bulk (track states, map points, lane neighbours and boundaries, signal
-reports) is read with numpy from the record's own bytes instead. View messages (`_VIEWS`) hand over those
-sub-messages' wire bytes, located by the C parser (all lanes' entry and exit lanes and links in one parse,
-parted by end marks); they may be laid out in any valid way, so each bulk reader checks every byte it relies
-on: where a check fails it returns None and the caller reads that part field by field, with the same result.
+The bulk of a scenario (track states, map points, lane neighbours and boundaries, signal reports) is read
+from the record's own bytes by the bulk readers of `converters.womd.wire_readers` (why, and their contract,
+are in its docstring); where one returns None, that part is read here field by field, with the same result.
 """
 
 from __future__ import annotations
 
 import gc
 import os
-import re
-from collections import deque
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
-from dataclasses import fields
-from itertools import accumulate, chain, repeat
+from itertools import accumulate, chain
 from operator import attrgetter, methodcaller
 from pathlib import Path
-from typing import TypeVar
 
 import numpy as np
-from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
-from google.protobuf.descriptor import FieldDescriptor
 from google.protobuf.message import DecodeError, Message
-from numpy.lib.stride_tricks import as_strided, sliding_window_view
 
 from converters.errors import RecordError
 from converters.womd.proto import scenario_pb2 as pb
@@ -49,29 +39,28 @@ from converters.womd.types import (
     StopSign,
     Tracks,
 )
+from converters.womd.wire_readers import (
+    KINDS,
+    POLYGON_KINDS,
+    STATE_FIELDS,
+    VIEWS,
+    build,
+    key,
+    lane_state_table,
+    lane_tails,
+    polylines,
+    read_varint,
+    state_table,
+)
 
-_STATE_FIELDS = ("center_x", "center_y", "center_z", "length", "width", "height", "heading",
-                 "velocity_x", "velocity_y", "valid")
-_POLYGON_KINDS = ("crosswalk", "speed_bump", "driveway")
-_STATE_VALUES = attrgetter(*_STATE_FIELDS)  # one C call a state instead of ten getattr
+_STATE_VALUES = attrgetter(*STATE_FIELDS)  # one C call a state instead of ten getattr
 _XYZ = attrgetter("x", "y", "z")
 _LANE_SCALARS = attrgetter("type", "speed_limit_mph", "interpolating")
 _FEATURE_KIND = methodcaller("WhichOneof", "feature_data")
 _ID = attrgetter("id")
-
-T = TypeVar("T")
-
-
-def _read_varint(data: bytes, pos: int) -> tuple[int, int]:
-    value = shift = 0
-    while pos < len(data):
-        byte = data[pos]
-        pos += 1
-        value |= (byte & 0x7F) << shift
-        if not byte & 0x80:
-            return value, pos
-        shift += 7
-    raise IndexError("varint runs past the end")
+_ENTRY_LANES, _EXIT_LANES = attrgetter("entry_lanes"), attrgetter("exit_lanes")
+_LEFT_NEIGHBORS, _RIGHT_NEIGHBORS = attrgetter("left_neighbors"), attrgetter("right_neighbors")
+_FEATURE_ID = attrgetter("feature_id")
 
 
 def _looks_like_tf_example(data: bytes) -> bool:
@@ -81,39 +70,19 @@ def _looks_like_tf_example(data: bytes) -> bool:
         for _ in range(2):
             if data[pos] != 0x0A:
                 return False
-            _, pos = _read_varint(data, pos + 1)
+            _, pos = read_varint(data, pos + 1)
         if data[pos] != 0x0A:
             return False
-        key_len, pos = _read_varint(data, pos + 1)
+        key_len, pos = read_varint(data, pos + 1)
         key = data[pos:pos + key_len]
         return 0 < key_len == len(key) and key.isascii() and key.decode().isprintable()
     except (IndexError, UnicodeDecodeError):
         return False
 
 
-def _build(cls: type[T], *columns: Sequence) -> list[T]:
-    """Instances of the frozen, slotted dataclass ``cls``, its fields (in order) taken from ``columns``.
-
-    The generated __init__ runs a Python frame and an object.__setattr__ per field; setting the slots
-    through their descriptors from map() is about 2x faster for the thousands of map objects of a
-    scenario, with the same result (the types have no __post_init__).
-    """
-    objects = list(map(object.__new__, repeat(cls, len(columns[0]))))
-    for field, values in zip(fields(cls), columns, strict=True):
-        deque(map(getattr(cls, field.name).__set__, objects, values), maxlen=0)
-    return objects
-
-
 def _transpose(rows: Sequence[Sequence], width: int) -> list[list]:
     """The ``width`` columns of ``rows``, also when there are none."""
     return [list(column) for column in zip(*rows, strict=True)] or [[] for _ in range(width)]
-
-
-def _split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
-    """``items`` cut into consecutive tuples of ``counts`` items each."""
-    ends = list(accumulate(counts))
-    return list(map(tuple(items).__getitem__, map(slice, [0, *ends], ends)))  # slices of a tuple are tuples
-
 
 # --- field-by-field readers (the reference, and the fallback of the bulk readers) ------------------------
 
@@ -138,8 +107,8 @@ def _neighbors(neighbors) -> tuple[LaneNeighbor, ...]:
 
 
 def _state_rows(proto: pb.Scenario, num_steps: int) -> np.ndarray:
-    """(N, S, 10) float64 table of every track state, in `_STATE_FIELDS` order."""
-    table = np.zeros((len(proto.tracks), num_steps, len(_STATE_FIELDS)), np.float64)
+    """(N, S, 10) float64 table of every track state, in `STATE_FIELDS` order."""
+    table = np.zeros((len(proto.tracks), num_steps, len(STATE_FIELDS)), np.float64)
     for i, track in enumerate(proto.tracks):
         if num_steps:
             table[i] = list(map(_STATE_VALUES, track.states))
@@ -160,430 +129,16 @@ def _lane_state_rows(proto: pb.Scenario) -> tuple[np.ndarray, np.ndarray, np.nda
     return lanes, states, np.array([r[2:] for r in reports], np.float64).reshape(-1, 3)
 
 
-# --- bulk readers over wire bytes ---------------------------------------------------------------------------
-
-def _views(specs: dict[str, tuple[type[Message], dict[str, str | None]]]) -> dict[str, type[Message]]:
-    """Message classes that read chosen fields of WOMD messages as their wire bytes, located by the C parser.
-
-    ``specs``: view name → (the message it reads, {field: None, "own" or a view name}). None reads the field as
-    repeated bytes: each entry's payload, in record order; "own" reads a repeated scalar field as it is. A view
-    name reads it as that view, one singular message: protobuf merges every entry into it, which parses their
-    payloads concatenated, so the repeated bytes of that view collect the payloads of all entries, in record order.
-    """
-    file = descriptor_pb2.FileDescriptorProto(name="scorp_bytes_view.proto", package="scorp_bytes_view",
-                                              syntax="proto2")
-    kind = descriptor_pb2.FieldDescriptorProto
-    for name, (message, view_fields) in specs.items():
-        view = file.message_type.add(name=name)
-        for field, of in view_fields.items():
-            number = message.DESCRIPTOR.fields_by_name[field].number
-            if of is None:
-                view.field.add(name=field, number=number, type=kind.TYPE_BYTES, label=kind.LABEL_REPEATED)
-            elif of == "own":
-                view.field.add(name=field, number=number, type=message.DESCRIPTOR.fields_by_name[field].type,
-                               label=kind.LABEL_REPEATED)
-            else:
-                view.field.add(name=field, number=number, type=kind.TYPE_MESSAGE, label=kind.LABEL_OPTIONAL,
-                               type_name=f".scorp_bytes_view.{of}")
-    pool = descriptor_pool.DescriptorPool()
-    pool.Add(file)
-    return {name: message_factory.GetMessageClass(pool.FindMessageTypeByName(f"scorp_bytes_view.{name}"))
-            for name in specs}
-
-
-_KINDS = ("lane", "road_line", "road_edge", "stop_sign", *_POLYGON_KINDS)
-_LINK_FIELDS = ("left_neighbors", "right_neighbors", "left_boundaries", "right_boundaries")
-_LANE_TAIL = attrgetter("entry_lanes", "exit_lanes", *_LINK_FIELDS)
-_ENTRY_LANES, _EXIT_LANES = attrgetter("entry_lanes"), attrgetter("exit_lanes")
-_LEFT_NEIGHBORS, _RIGHT_NEIGHBORS = attrgetter("left_neighbors"), attrgetter("right_neighbors")
-_FEATURE_ID = attrgetter("feature_id")
-_VIEWS = _views({
-    "Scenario": (pb.Scenario, {"dynamic_map_states": "LaneStates", "map_features": "FeatureData"}),
-    "LaneStates": (pb.DynamicMapState, {"lane_states": None}),
-    "FeatureData": (pb.MapFeature, dict.fromkeys(_KINDS)),
-    "LaneTail": (pb.LaneCenter, {"entry_lanes": "own", "exit_lanes": "own", **dict.fromkeys(_LINK_FIELDS)}),
-})
-
-# numpy dtype of the payload of each supported scalar type; a bool is a varint, one byte when canonical.
-_WIRE = {FieldDescriptor.TYPE_DOUBLE: (1, "<f8"), FieldDescriptor.TYPE_FLOAT: (5, "<f4"),
-         FieldDescriptor.TYPE_BOOL: (0, "u1")}
-_PAYLOAD_SIZE = {"<f8": 8, "<f4": 4, "u1": 1}
-
-
-def _key(message: type[Message], field: str, wire_type: int) -> int:
-    """The key byte of a field (one byte for field numbers below 16, which all used here are)."""
-    return message.DESCRIPTOR.fields_by_name[field].number << 3 | wire_type
-
-
-def _columns(message: type[Message], names: Sequence[str]) -> dict[int, tuple[int, str]]:
-    """Key byte → (column, payload dtype) of the named fixed-size scalar fields of a message."""
-    fields = message.DESCRIPTOR.fields_by_name
-    out = {}
-    for column, name in enumerate(names):
-        wire_type, dtype = _WIRE[fields[name].type]
-        out[_key(message, name, wire_type)] = (column, dtype)
-    return out
-
-
-_STATE_COLUMNS = _columns(pb.ObjectState, _STATE_FIELDS)
-_STATES_KEY = _key(pb.Track, "states", 2)
-_TRACKS_KEY = _key(pb.Scenario, "tracks", 2)
-_POINT_SIZE = 3 * 9  # x, y and z, each a key byte and a double
-# A polyline entry holding such a point: its key byte, its length byte, then the point.
-_POINT_ENTRY = np.dtype([("key", "u1"), ("size", "u1"), ("x_key", "u1"), ("x", "<f8"), ("y_key", "u1"), ("y", "<f8"),
-                         ("z_key", "u1"), ("z", "<f8")])
-_POINT_KEYS = {axis: _key(pb.MapPoint, axis, 1) for axis in "xyz"}
-
-
-def _key_class(wire_type: int) -> bytes:
-    """Regex character class of the one-byte keys (fields 1-15) of a wire type."""
-    return b"[%s]" % b"".join(b"\\x%02x" % (number << 3 | wire_type) for number in range(1, 16))
-
-
-# A run of varint, 64-bit and 32-bit fields with one-byte keys: skipped in C, where most walks end.
-_SCALAR_RUN = re.compile(b"(?:%s[\\x80-\\xff]{0,9}[\\x00-\\x7f]|%s[\\x00-\\xff]{8}|%s[\\x00-\\xff]{4})*"
-                         % (_key_class(0), _key_class(1), _key_class(5)))
-
-
-def _skip_field(data: bytes, pos: int) -> int:
-    """Where the field at ``pos`` ends; -1 for a group (not skipped here)."""
-    tag, pos = _read_varint(data, pos) if data[pos] & 0x80 else (data[pos], pos + 1)
-    wire_type = tag & 7
-    if wire_type == 0:
-        return _read_varint(data, pos)[1]
-    if wire_type == 2:
-        size, pos = _read_varint(data, pos)
-        return pos + size
-    return pos + 8 if wire_type == 1 else pos + 4 if wire_type == 5 else -1
-
-
-def _field_offset(data: bytes, key: int, start: int, end: int) -> int | None:
-    """Offset of the first field with the one-byte length-delimited ``key`` in the message data[start:end]."""
-    pos = _SCALAR_RUN.match(data, start, end).end()
-    while 0 <= pos < end:
-        if data[pos] == key:
-            return pos
-        pos = _skip_field(data, pos)
-    return None
-
-
-def _entry_spans(data: bytes, key: int, count: int) -> list[tuple[int, int]] | None:
-    """Payload (start, end) of the first ``count`` fields with the one-byte length-delimited ``key`` in the message
-    ``data``, walked field by field up to the last of them (mostly a few steps: runs of scalars are skipped in C);
-    None where there are fewer."""
-    spans = []
-    pos = 0
-    try:
-        while len(spans) < count:
-            pos = _SCALAR_RUN.match(data, pos).end()
-            if data[pos] == key:
-                size, start = _read_varint(data, pos + 1)
-                spans.append((start, start + size))
-            pos = _skip_field(data, pos)
-            if pos < 0:
-                return None
-    except IndexError:  # the end of the message, before ``count`` of them
-        return None
-    return spans
-
-
-def _records(buf: np.ndarray, dtype: np.dtype, offsets: np.ndarray) -> np.ndarray:
-    """The ``dtype`` records that start at the byte ``offsets`` of ``buf`` (copied out: any alignment)."""
-    if not len(offsets):
-        return np.zeros(0, dtype)
-    return sliding_window_view(buf, dtype.itemsize)[offsets].view(dtype)[:, 0]
-
-
-def _layout(data: bytes, columns: dict[int, tuple[int, str]]) -> list[tuple[int, int, str]]:
-    """[(key offset, column, dtype)] of one flat message, walked field by field; [] on any other field or a repeat."""
-    fields: list[tuple[int, int, str]] = []
-    pos = 0
-    while pos < len(data):
-        column, dtype = columns.get(data[pos], (-1, ""))
-        if column < 0 or any(c == column for _, c, _ in fields):
-            return []
-        fields.append((pos, column, dtype))
-        pos += 1 + _PAYLOAD_SIZE[dtype]
-    return fields if pos == len(data) else []
-
-
-def _flat_table(buf: np.ndarray, starts: np.ndarray, sizes: np.ndarray,
-                columns: dict[int, tuple[int, str]]) -> np.ndarray | None:
-    """(C, R) float64 fields of R serialized flat messages (absent fields are 0); None if one is not flat.
-
-    Messages are read a layout at a time: the first one left is walked in Python, then every message of
-    its size with the same key bytes at the same offsets (and one-byte bools) is read with that layout as
-    a numpy structured array, its columns written at once.
-    """
-    table = np.zeros((len(columns), len(starts)), np.float64)
-    todo = np.flatnonzero(sizes)  # empty messages keep their zeros
-    while todo.size:
-        start, size = int(starts[todo[0]]), int(sizes[todo[0]])
-        layout = _layout(buf[start:start + size].tobytes(), columns)
-        if not layout:
-            return None
-        record = np.dtype({
-            "names": [f"{part}{c}" for _, c, _ in layout for part in "kv"],
-            "formats": [f for _, _, dtype in layout for f in ("u1", dtype)],
-            "offsets": [o for offset, _, _ in layout for o in (offset, offset + 1)],
-            "itemsize": size,
-        })
-        picked = sizes[todo] == size
-        raw = sliding_window_view(buf, size)[starts[todo[picked]]]
-        # The same key bytes at the same offsets, and one-byte bools, checked for all of them at once.
-        keys = [offset for offset, _, _ in layout]
-        same = (raw[:, keys] == buf[start + np.array(keys)]).all(axis=1)
-        bools = [offset + 1 for offset, _, dtype in layout if dtype == "u1"]
-        if bools:
-            same &= (raw[:, bools] < 0x80).all(axis=1)
-        fields = raw.view(record)[:, 0]
-        picked[picked] = same
-        if not same.all():
-            fields = fields[same]
-        rows = todo[picked]
-        # Column by column, all of a layout's messages at once (at once in place where they are all of them).
-        target = slice(None) if len(rows) == len(starts) else rows
-        for _, column, _ in layout:
-            table[column, target] = fields[f"v{column}"]
-        todo = todo[~picked]
-    return table
-
-
-def _state_table(data: bytes, num_tracks: int, num_steps: int) -> np.ndarray | None:
-    """`_state_rows` read from the serialized tracks of the Scenario ``data``, field first: (10, N, S); None if they
-    are not laid out as checked here."""
-    spans = _entry_spans(data, _TRACKS_KEY, num_tracks)
-    if spans is None:
-        return None
-    firsts = [_field_offset(data, _STATES_KEY, start, end) for start, end in spans]
-    if None in firsts:
-        return None
-    buf = np.frombuffer(data, np.uint8)
-    # A track's states are consecutive (key, one-byte length, payload) entries: step all tracks at once, from
-    # length byte to length byte.
-    length_at = np.empty((num_steps, num_tracks), np.int64)
-    pos = np.array(firsts, np.int64) + 1
-    try:
-        for step in range(num_steps):
-            length_at[step] = pos
-            pos += buf[pos]
-            pos += 2
-    except IndexError:
-        return None
-    if ((pos - 1 > [end for _, end in spans]).any() or (buf[length_at - 1] != _STATES_KEY).any()
-            or (buf[length_at] >= 0x80).any()):
-        return None
-    length_at = length_at.T.ravel()
-    table = _flat_table(buf, length_at + 1, buf[length_at].astype(np.int64), _STATE_COLUMNS)
-    return None if table is None else table.reshape(len(_STATE_FIELDS), num_tracks, num_steps)
-
-
-def _point_entries(entries: np.ndarray, keys: np.ndarray | int) -> np.ndarray:
-    """Which `_POINT_ENTRY` records are entries with ``keys`` that hold a 27-byte (x, y, z) point."""
-    ok = (entries["key"] == keys) & (entries["size"] == _POINT_SIZE)
-    for axis, key in _POINT_KEYS.items():
-        ok &= entries[f"{axis}_key"] == key
-    return ok
-
-
-def _polylines(blobs: Sequence[bytes], keys: Sequence[int], counts: Sequence[int]) -> list[np.ndarray] | None:
-    """(P, 3) float64 points of the repeated MapPoint field (``keys``, ``counts`` points) of serialized messages.
-
-    A message's points are consecutive entries, so where each is the 27-byte (x, y, z) form, its block
-    of entries is an array of `_POINT_ENTRY` records; every key and length byte is checked. None if any
-    message's points are otherwise.
-    """
-    blocks = []
-    for blob, key, count in zip(blobs, keys, counts, strict=True):
-        first = _field_offset(blob, key, 0, len(blob)) if count else 0
-        if first is None or first + count * _POINT_ENTRY.itemsize > len(blob):
-            return None
-        blocks.append(blob[first:first + count * _POINT_ENTRY.itemsize])
-    data = b"".join(blocks)
-    entries = np.frombuffer(data, _POINT_ENTRY)
-    per_message = np.array(counts, np.int64)
-    if not _point_entries(entries, np.repeat(np.array(keys, np.uint8), per_message)).all():
-        return None
-    # x, y and z of every entry, evenly spaced, copied out in one go.
-    x = entries["x"]
-    points = as_strided(x, (len(x), 3), (x.strides[0], _POINT_ENTRY.fields["y"][1] - _POINT_ENTRY.fields["x"][1]),
-                        writeable=False).copy()
-    bounds = np.cumsum(per_message).tolist()
-    return [points[a:b] for a, b in zip([0, *bounds], bounds, strict=False)]
-
-
-# LaneNeighbor and BoundarySegment are made of varints only (keys, values, lengths). Fully set, they are
-# token rows with the keys at the even places: a segment is 8 tokens, a neighbour a 10-token head
-# (fields 1-5) then one 10-token row (key, length, segment) per boundary.
-_SEGMENT_KEYS = [_key(pb.BoundarySegment, f, 0)
-                 for f in ("lane_start_index", "lane_end_index", "boundary_feature_id", "boundary_type")]
-_NEIGHBOR_KEYS = [_key(pb.LaneNeighbor, f, 0) for f in
-                  ("feature_id", "self_start_index", "self_end_index", "neighbor_start_index", "neighbor_end_index")]
-_NESTED_SEGMENT_KEYS = [_key(pb.LaneNeighbor, "boundaries", 2), *_SEGMENT_KEYS]
-# boundary_type is a closed enum: the parser keeps an unknown value as an unknown field, so a value read
-# here must be a known one.
-_ROAD_LINE_TYPES = list(pb.RoadLine.RoadLineType.values())
-_VARINT_LIMITS = np.array([1 << 7 * k for k in range(1, 10)], np.uint64)
-
-
-def _varints(messages: Sequence[bytes]) -> tuple[np.ndarray, np.ndarray] | None:
-    """The varints the concatenated ``messages`` consist of (uint64), and the index of each message's first.
-
-    None unless every message is a nonempty whole number of minimally encoded varints of at most 10 bytes
-    (so that a token's size follows from its value).
-    """
-    sizes = np.fromiter(map(len, messages), np.int64, len(messages))
-    if not sizes.all():
-        return None
-    if not len(messages):
-        return np.zeros(0, np.uint64), np.zeros(0, np.int64)
-    buf = np.frombuffer(b"".join(messages), np.uint8)
-    ends = np.flatnonzero(buf < 0x80) + 1
-    starts = np.concatenate([[0], ends[:-1]])
-    message_starts = np.cumsum(sizes) - sizes
-    first = np.searchsorted(starts, message_starts)
-    lengths = ends - starts
-    if (not len(ends) or ends[-1] != len(buf) or lengths.max() > 10 or (buf[ends[lengths > 1] - 1] == 0).any()
-            or (first >= len(starts)).any() or (starts[first] != message_starts).any()):
-        return None
-    shift = (np.arange(len(buf)) - np.repeat(starts, lengths)).astype(np.uint64) * np.uint64(7)
-    return np.add.reduceat((buf & 0x7F).astype(np.uint64) << shift, starts), first
-
-
-def _int32(values: np.ndarray) -> bool:
-    """Whether int64 ``values`` all fit an int32 field (the parser would cut a wider varint to 32 bits)."""
-    return bool(((values >= -(1 << 31)) & (values < 1 << 31)).all())
-
-
-def _segments(rows: np.ndarray) -> list[BoundarySegment] | None:
-    """BoundarySegments from (K, 8) token rows; None unless each is a fully set segment."""
-    values = rows[:, 1::2].view(np.int64)
-    if (not (rows[:, ::2] == _SEGMENT_KEYS).all() or not np.isin(rows[:, 7], _ROAD_LINE_TYPES).all()
-            or not _int32(values[:, :2])):
-        return None
-    return _build(BoundarySegment, *values.T.tolist())
-
-
-def _link_messages(neighbors: Sequence[bytes],
-                   boundaries: Sequence[bytes]) -> tuple[list[LaneNeighbor], list[BoundarySegment]] | None:
-    """A LaneNeighbor per serialized neighbour and a BoundarySegment per serialized boundary, their varints
-    read in one go; None unless each, and each boundary of a neighbour, is fully set."""
-    tokens = _varints([*neighbors, *boundaries])
-    if tokens is None:
-        return None
-    values, firsts = tokens
-    split = int(firsts[len(neighbors)]) if boundaries else len(values)
-    heads, own = firsts[:len(neighbors)], values[split:]
-    if (split % 10 or (heads % 10).any() or len(own) != 8 * len(boundaries)
-            or (firsts[len(neighbors):] - split != 8 * np.arange(len(boundaries))).any()):
-        return None
-    rows, heads = values[:split].reshape(-1, 10), heads // 10
-    nested = np.ones(len(rows), bool)
-    nested[heads] = False
-    head_values = rows[heads, 1::2].view(np.int64)
-    # A nested segment's length token must cover exactly its 8 tokens: nothing else hides inside it.
-    sizes = np.searchsorted(_VARINT_LIMITS, rows[nested, 2:], side="right").sum(axis=1) + 8
-    if (not (rows[heads, ::2] == _NEIGHBOR_KEYS).all() or not (rows[nested, ::2] == _NESTED_SEGMENT_KEYS).all()
-            or (rows[nested, 1] != sizes).any() or not _int32(head_values[:, 1:])):
-        return None
-    segments = _segments(np.concatenate([rows[nested, 2:], own.reshape(-1, 8)]))
-    if segments is None:
-        return None
-    inner = len(rows) - len(heads)
-    segment_counts = (np.diff(np.append(heads, len(rows))) - 1).tolist()
-    return _build(LaneNeighbor, *head_values.T.tolist(), _split(segments[:inner], segment_counts)), segments[inner:]
-
-
-# Lanes are read in one parse of their payloads concatenated (a message's repeated fields are appended), each
-# followed by `_LANE_END`: an unpacked entry and exit lane _LANE_END_ID, which a lane's own must differ from, and
-# an empty entry of each link field, which a fully set neighbour or boundary never is.
-_LANE_END_ID = -0x5C0AD0E57A110000
-
-
-def _lane_end() -> bytes:
-    """`_LANE_END`: the two varint entries (_LANE_END_ID as an int64 is written), then the empty links."""
-    varint, value = bytearray(), _LANE_END_ID % (1 << 64)
-    while value >> 7:
-        varint.append(value & 0x7F | 0x80)
-        value >>= 7
-    varint.append(value)
-    return (b"".join(bytes([_key(pb.LaneCenter, name, 0)]) + varint for name in ("entry_lanes", "exit_lanes"))
-            + b"".join(bytes([_key(pb.LaneCenter, name, 2), 0]) for name in _LINK_FIELDS))
-
-
-_LANE_END = _lane_end()
-
-
-def _lane_tails(blobs: Sequence[bytes]) -> tuple[list[tuple], list[tuple], list[tuple] | None] | None:
-    """(entry_lanes, exit_lanes, `_lane_links`) of each serialized lane, the links None unless all of them are fully
-    set; None where the end marks do not part the lanes (one is among a lane's own)."""
-    view = _VIEWS["LaneTail"].FromString(_LANE_END.join([*blobs, b""]))
-    entry_lanes, exit_lanes, *links = map(list, _LANE_TAIL(view))
-    refs = []
-    for values in (entry_lanes, exit_lanes):
-        marks = np.flatnonzero(np.fromiter(values, np.int64, len(values)) == _LANE_END_ID).tolist()
-        if len(marks) != len(blobs):
-            return None
-        refs.append(list(map(tuple(values).__getitem__, map(slice, [0, *(m + 1 for m in marks)], marks))))
-    counts = []
-    for values in links:
-        marks = np.flatnonzero(np.fromiter(map(len, values), np.int64, len(values)) == 0)
-        if len(marks) != len(blobs):
-            return None
-        counts.append((np.diff(marks, prepend=-1) - 1).tolist())
-    links = [[link for link in values if link] for values in links]
-    read = _link_messages(links[0] + links[1], links[2] + links[3])
-    if read is None:
-        return (*refs, None)
-    neighbors, segments = read
-    return (*refs, list(zip(_split(neighbors, counts[0]), _split(neighbors[len(links[0]):], counts[1]),
-                            _split(segments, counts[2]), _split(segments[len(links[2]):], counts[3]), strict=True)))
-
-
-# A fully set lane state is its lane's key and varint, then this tail: the state's key and one byte,
-# then the stop point's entry.
-_LANE_KEY = _key(pb.TrafficSignalLaneState, "lane", 0)
-_LANE_STATE_TAIL = np.dtype([("state_key", "u1"), ("state", "u1"), *_POINT_ENTRY.descr])
-_STATE_KEY = _key(pb.TrafficSignalLaneState, "state", 0)
-_STOP_POINT_KEY = _key(pb.TrafficSignalLaneState, "stop_point", 2)
-# State is a closed enum, as boundary_type: whether each byte value is one of it.
-_SIGNAL_STATES = np.isin(np.arange(256), pb.TrafficSignalLaneState.State.values())
-_VARINT_SHIFTS = np.arange(0, 70, 7, dtype=np.uint64)
-
-
-def _lane_state_table(blobs: Sequence[bytes]) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """`_lane_state_rows` read from the serialized lane states; None unless each is fully set, in field order."""
-    sizes = np.fromiter(map(len, blobs), np.int64, len(blobs))
-    ends = np.cumsum(sizes)
-    starts = ends - sizes
-    lane_bytes = sizes - 1 - _LANE_STATE_TAIL.itemsize
-    if ((lane_bytes < 1) | (lane_bytes > 10)).any():
-        return None
-    buf = np.frombuffer(b"".join(blobs), np.uint8)
-    tail = _records(buf, _LANE_STATE_TAIL, ends - _LANE_STATE_TAIL.itemsize)
-    width = np.arange(lane_bytes.max(initial=1))  # as many bytes as the longest lane varint
-    digits = buf[np.minimum(starts[:, None] + 1 + width, len(buf) - 1)]  # the lane varint, and more
-    in_lane = width < lane_bytes[:, None]
-    continued = width < lane_bytes[:, None] - 1
-    if not ((buf[starts] == _LANE_KEY).all() and (tail["state_key"] == _STATE_KEY).all()
-            and _SIGNAL_STATES[tail["state"]].all() and _point_entries(tail, _STOP_POINT_KEY).all()
-            and ((digits >= 0x80) == continued)[in_lane].all()):
-        return None
-    lanes = ((digits & 0x7F).astype(np.uint64) << _VARINT_SHIFTS[:len(width)]) * in_lane
-    points = np.stack([tail["x"], tail["y"], tail["z"]], axis=1)
-    return lanes.sum(axis=1, dtype=np.uint64).view(np.int64), tail["state"].astype(np.int8), points
-
-
 # --- typed conversion ---------------------------------------------------------------------------------------
 
 # Map feature kind → (field holding its points, key byte of that field).
 _SHAPES = {
-    "lane": ("polyline", _key(pb.LaneCenter, "polyline", 2)),
-    "road_line": ("polyline", _key(pb.RoadLine, "polyline", 2)),
-    "road_edge": ("polyline", _key(pb.RoadEdge, "polyline", 2)),
-    "crosswalk": ("polygon", _key(pb.Crosswalk, "polygon", 2)),
-    "speed_bump": ("polygon", _key(pb.SpeedBump, "polygon", 2)),
-    "driveway": ("polygon", _key(pb.Driveway, "polygon", 2)),
+    "lane": ("polyline", key(pb.LaneCenter, "polyline", 2)),
+    "road_line": ("polyline", key(pb.RoadLine, "polyline", 2)),
+    "road_edge": ("polyline", key(pb.RoadEdge, "polyline", 2)),
+    "crosswalk": ("polygon", key(pb.Crosswalk, "polygon", 2)),
+    "speed_bump": ("polygon", key(pb.SpeedBump, "polygon", 2)),
+    "driveway": ("polygon", key(pb.Driveway, "polygon", 2)),
 }
 
 
@@ -591,7 +146,7 @@ def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
     for track in proto.tracks:
         if len(track.states) != num_steps:
             raise ValueError(f"track {track.id} has {len(track.states)} states, scenario has {num_steps} timestamps")
-    table = _state_table(data, len(proto.tracks), num_steps) if proto.tracks and num_steps else None
+    table = state_table(data, len(proto.tracks), num_steps) if proto.tracks and num_steps else None
     if table is None:
         table = np.moveaxis(_state_rows(proto, num_steps), -1, 0)
     f32 = np.float32
@@ -607,7 +162,7 @@ def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
 
 def _signals(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> SignalTable:
     """Signal reports by step and lane: lanes in order of first report, the last report of a lane in a step."""
-    reports = _lane_state_table(blobs)
+    reports = lane_state_table(blobs)
     lanes, states, points = _lane_state_rows(proto) if reports is None else reports
     counts = [len(dms.lane_states) for dms in proto.dynamic_map_states]
     lane_ids, first, inverse = np.unique(lanes, return_index=True, return_inverse=True)
@@ -678,7 +233,7 @@ def _gc_paused() -> Iterator[None]:
 def _from_proto(proto: pb.Scenario, data: bytes, source: str, index: int) -> Scenario:
     """The typed Scenario of ``proto``, parsed from ``data``, whose bytes the bulk readers read."""
     where = f"{source}: record {index}"
-    view = _VIEWS["Scenario"].FromString(data)
+    view = VIEWS["Scenario"].FromString(data)
     num_steps = len(proto.timestamps_seconds)
     tracks = _tracks(proto, data, num_steps)
     n = tracks.num_tracks
@@ -716,7 +271,7 @@ def _feature_payloads(count: int, data: Message) -> dict[str, list[bytes]] | Non
     Read from the FeatureData view; None unless each feature holds just that one entry of the oneof (the
     parser merges a repeated entry into the first and lets a later one of another kind replace it).
     """
-    payloads = {kind: list(getattr(data, kind)) for kind in _KINDS}
+    payloads = {kind: list(getattr(data, kind)) for kind in KINDS}
     return payloads if sum(map(len, payloads.values())) == count else None
 
 
@@ -727,7 +282,7 @@ def _map_features(proto: pb.Scenario, feature_data: Message) -> tuple[
     features = proto.map_features
     kinds, ids = list(map(_FEATURE_KIND, features)), list(map(_ID, features))
     order = [(kind or "", fid) for kind, fid in zip(kinds, ids, strict=True)]
-    groups: dict[str, tuple[list, list]] = {kind: ([], []) for kind in _KINDS}  # ids and parsed payloads
+    groups: dict[str, tuple[list, list]] = {kind: ([], []) for kind in KINDS}  # ids and parsed payloads
     for feature, kind, fid in zip(features, kinds, ids, strict=True):
         if kind:
             group = groups[kind]
@@ -738,30 +293,30 @@ def _map_features(proto: pb.Scenario, feature_data: Message) -> tuple[
         payloads = {kind: [msg.SerializeToString() for msg in msgs] for kind, (_, msgs) in groups.items()}
     # Points are read in bulk, then handed out by kind.
     points = [getattr(msg, _SHAPES[kind][0]) for kind in _SHAPES for msg in groups[kind][1]]
-    polylines = _polylines([blob for kind in _SHAPES for blob in payloads[kind]],
-                           [_SHAPES[kind][1] for kind in _SHAPES for _ in groups[kind][0]], list(map(len, points)))
-    if polylines is None:
-        polylines = list(map(_points, points))
+    lines = polylines([blob for kind in _SHAPES for blob in payloads[kind]],
+                       [_SHAPES[kind][1] for kind in _SHAPES for _ in groups[kind][0]], list(map(len, points)))
+    if lines is None:
+        lines = list(map(_points, points))
     ends = list(accumulate(len(groups[kind][0]) for kind in _SHAPES))
-    shapes = {kind: polylines[a:b] for kind, a, b in zip(_SHAPES, [0, *ends], ends, strict=False)}
+    shapes = {kind: lines[a:b] for kind, a, b in zip(_SHAPES, [0, *ends], ends, strict=False)}
 
     lane_ids, lane_msgs = groups["lane"]
-    tails = _lane_tails(payloads["lane"])
+    tails = lane_tails(payloads["lane"])
     entries, exits, links = tails if tails is not None else (
         [tuple(msg.entry_lanes) for msg in lane_msgs], [tuple(msg.exit_lanes) for msg in lane_msgs], None)
     if links is None:
         links = list(map(_lane_links, lane_msgs))
     scalars = _transpose(list(map(_LANE_SCALARS, lane_msgs)), 3)
-    lanes = dict(zip(lane_ids, _build(Lane, lane_ids, shapes["lane"], *scalars, entries, exits, *_transpose(links, 4)),
+    lanes = dict(zip(lane_ids, build(Lane, lane_ids, shapes["lane"], *scalars, entries, exits, *_transpose(links, 4)),
                      strict=True))
     line_ids, line_msgs = groups["road_line"]
-    road_lines = dict(zip(line_ids, _build(RoadLine, line_ids, [m.type for m in line_msgs], shapes["road_line"]),
+    road_lines = dict(zip(line_ids, build(RoadLine, line_ids, [m.type for m in line_msgs], shapes["road_line"]),
                           strict=True))
     edge_ids, edge_msgs = groups["road_edge"]
-    road_edges = dict(zip(edge_ids, _build(RoadEdge, edge_ids, [m.type for m in edge_msgs], shapes["road_edge"]),
+    road_edges = dict(zip(edge_ids, build(RoadEdge, edge_ids, [m.type for m in edge_msgs], shapes["road_edge"]),
                           strict=True))
-    polygons = {kind: dict(zip(groups[kind][0], _build(PolygonFeature, groups[kind][0], shapes[kind]), strict=True))
-                for kind in _POLYGON_KINDS}
+    polygons = {kind: dict(zip(groups[kind][0], build(PolygonFeature, groups[kind][0], shapes[kind]), strict=True))
+                for kind in POLYGON_KINDS}
     stop_signs = {fid: StopSign(fid, tuple(msg.lane), np.array(_XYZ(msg.position)))
                   for fid, msg in zip(*groups["stop_sign"], strict=True)}
     return lanes, road_lines, road_edges, stop_signs, polygons, order
