@@ -9,6 +9,7 @@ SUMO over the bundle → report.json and bundle.json. The bundle folder appears 
 from __future__ import annotations
 
 import json
+import math
 import time
 from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -36,7 +37,7 @@ from converters.errors import ConversionError, RecordError
 from converters.geometry.boxes import box_corners
 from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
-from converters.routes import LaneIndex, RouteConfig, RouteError, VehicleRoute, match_vehicle, routes_xml
+from converters.routes import LaneIndex, RouteConfig, RouteError, VehicleRoute, front_of, match_vehicle, routes_xml
 from converters.sumo_net import NetworkConfig, NetworkResult, build_network, signal_row
 from converters.sumo_net.signals import signal_program_xml
 from converters.sumo_run import SumoCheck, run_scenario, sumocfg_xml
@@ -110,8 +111,6 @@ def sumo_check(scenario: Scenario, plans: list[AgentPlan], routes: list[VehicleR
     standing while their log moves. No teleport count: the run allows none (time-to-teleport -1)."""
     t, k0 = scenario.tracks, scenario.current_time_index
     sumo_of = {r.index: r.sumo_id for r in routes}
-    front = np.stack([t.x, t.y], axis=-1) + 0.5 * t.length[..., None] * np.stack(
-        [np.cos(t.heading), np.sin(t.heading)], axis=-1)  # (N, S, 2)
     speed = np.hypot(t.vx, t.vy)
     last = max((k for f in run.fronts.values() for k in f), default=k0)
     steps = range(k0, min(last, t.valid.shape[1] - 1) + 1)
@@ -124,7 +123,8 @@ def sumo_check(scenario: Scenario, plans: list[AgentPlan], routes: list[VehicleR
             if t.valid[p.index, k]:
                 logged += 1
                 if k in seen:
-                    gaps.append(float(np.hypot(seen[k][0] - front[p.index, k, 0], seen[k][1] - front[p.index, k, 1])))
+                    fx, fy = front_of(t, p.index, k)
+                    gaps.append(math.hypot(seen[k][0] - fx, seen[k][1] - fy))
     stuck = []
     for r in routes:
         run_steps, longest = 0, 0

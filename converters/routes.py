@@ -168,7 +168,7 @@ class LaneIndex:
         return out
 
 
-def _front(t, i: int, k: int) -> tuple[float, float]:
+def front_of(t, i: int, k: int) -> tuple[float, float]:
     """Front-bumper centre of track i at step k (what SUMO positions)."""
     half, heading = 0.5 * float(t.length[i, k]), float(t.heading[i, k])
     return float(t.x[i, k]) + half * math.cos(heading), float(t.y[i, k]) + half * math.sin(heading)
@@ -215,7 +215,7 @@ def _past_end(t, i: int, steps: np.ndarray, last) -> list[tuple[float, float]]:
     """The fronts logged after the vehicle left route edge ``last`` through its end, up to `_TAIL_STEPS`."""
     out = []
     for k in steps[::-1][:_TAIL_STEPS].tolist():
-        front = _front(t, i, k)
+        front = front_of(t, i, k)
         if _on_edges([last], front):
             break
         lane = min(last.getLanes(), key=lambda la: la.getClosestLanePosAndDist(front)[1])
@@ -256,7 +256,7 @@ def _departure(t, i: int, steps: np.ndarray, edges: list) -> tuple[int, int, int
     that far behind). A vehicle on neither departs at its first later step on a route lane.
     """
     for n, k in enumerate(steps.tolist()):
-        front = _front(t, i, k)
+        front = front_of(t, i, k)
         inside = None
         for j in range(min(3, len(edges))):
             for lane in edges[j].getLanes():
@@ -319,7 +319,7 @@ def match_vehicle(scenario: Scenario, plan: AgentPlan, net: sumolib.net.Net, lan
     turn = _exit_edge(edges[-1], tail) if tail else None  # its log ends inside the junction: the turn it took
     edges = extend([*edges, turn] if turn is not None else edges, config.extend_m)
     k0 = int(steps[steps >= plan.depart_step][0])
-    front = _front(t, i, k0)
+    front = front_of(t, i, k0)
     for j in range(min(2, logged)):  # its log begins inside the junction before route edge j: it came from there
         entry = _entry_edge(edges[j], front) if not _on_edges(edges[:j], front) else None
         if entry is not None:

@@ -24,6 +24,7 @@ from scorp_sumo.planner import Planner
 from scorp_sumo.scene import build_context
 from scorp_sumo.sim.background import BACKGROUNDS
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
+from scorp_sumo.sim.env import stack_snapshots
 from scorp_sumo.train.data import BundleDataset, bundle_folders, scene_config
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -78,15 +79,7 @@ def episode(planner: Planner, folder: Path, seed: int, background: str) -> dict[
             snaps += sim.execute(plan[:, :steps])
             snap = snaps[-1]
     s = len(snaps)
-    ctrl = np.stack([sn.boxes()[:a] for sn in snaps], 1)  # (A, S, 5)
-    speed = np.stack([sn.agents.speed[:a] for sn in snaps], 1)
-    valid = np.stack([sn.agents.valid[:a] for sn in snaps], 1)
-    others = sorted({v for sn in snaps for v in sn.ids[a:]})
-    row = {v: i for i, v in enumerate(others)}
-    bg, bg_valid = np.zeros((len(others), s, 5)), np.zeros((len(others), s), bool)
-    for k, sn in enumerate(snaps):
-        for r in range(a, len(sn.ids)):
-            bg[row[sn.ids[r]], k], bg_valid[row[sn.ids[r]], k] = sn.boxes()[r], sn.agents.valid[r]
+    ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
     ref, ref_valid = sim.reference
     ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
     ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)

@@ -8,6 +8,7 @@ import numpy as np
 import shapely
 import sumolib
 
+from converters.sumo_net.graph import polyline_length
 from converters.sumo_net.topology import ConnectionSpec, NetPlan
 
 
@@ -98,15 +99,13 @@ def length_figures(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list
             share[lane_id] = share.get(lane_id, 0) + 1
     rows = []
     for lid, lanes in carriers.items():
-        womd = float(np.hypot(*np.diff(plan.graph.polylines[lid][:, :2], axis=0).T).sum())
+        womd = polyline_length(plan.graph.polylines[lid])
         sumo = sum(net.getLane(i).getLength() / share[i] for i in set(lanes))
         rows.append((abs(sumo - womd), lid, womd, sumo))
     if not rows:
         return {"length_diff_m": None}
-    diff = np.array([r[0] for r in rows])
     return {
-        "length_diff_m": {"p50": round(float(np.percentile(diff, 50)), 3),
-                          "p90": round(float(np.percentile(diff, 90)), 3), "max": round(float(diff.max()), 3)},
+        "length_diff_m": _spread([np.array([r[0] for r in rows])], 3),
         "length_worst_lanes": [{"lane": lid, "womd_m": round(w, 2), "sumo_m": round(m, 2)}
                                for _, lid, w, m in sorted(rows, reverse=True)[:5]],
     }
@@ -160,24 +159,26 @@ def shape_gaps(plan: NetPlan, net: sumolib.net.Net, carriers: dict[int, list[str
     return gaps
 
 
+def _spread(values: list[np.ndarray], digits: int) -> dict:
+    """p50, p90 and max of all the values, rounded to ``digits``."""
+    every = np.concatenate(values)
+    p50, p90 = np.percentile(every, [50, 90])
+    return {"p50": round(float(p50), digits), "p90": round(float(p90), digits),
+            "max": round(float(every.max()), digits)}
+
+
 def gap_figures(gaps: dict[int, np.ndarray], lanes_total: int, reverse: dict[str, np.ndarray]) -> dict:
     """p50/p90/max of all point gaps (metres) both ways, WOMD points to their SUMO lanes and SUMO lane points
     to their WOMD lanes, and the lanes with the largest ones."""
     if not gaps:
         return {"shape_gap_m": None, "lanes_measured": 0}
-
-    def spread(values: list[np.ndarray]) -> dict:
-        allg = np.concatenate(values)
-        return {"p50": round(float(np.percentile(allg, 50)), 4), "p90": round(float(np.percentile(allg, 90)), 4),
-                "max": round(float(allg.max()), 4)}
-
     worst = sorted(((float(g.max()), lid) for lid, g in gaps.items()), reverse=True)[:5]
     worst_back = sorted(((float(g.max()), lane) for lane, g in reverse.items()), reverse=True)[:5]
     return {
-        "shape_gap_m": spread(list(gaps.values())),
+        "shape_gap_m": _spread(list(gaps.values()), 4),
         "lanes_measured": len(gaps),
         "lanes_unmeasured": lanes_total - len(gaps),
         "worst_lanes": [{"lane": lid, "max_gap_m": round(g, 3)} for g, lid in worst],
-        "shape_gap_back_m": spread(list(reverse.values())) if reverse else None,
+        "shape_gap_back_m": _spread(list(reverse.values()), 4) if reverse else None,
         "worst_sumo_lanes": [{"sumo_lane": lane, "max_gap_m": round(g, 3)} for g, lane in worst_back],
     }

@@ -26,7 +26,7 @@ import shapely
 import sumolib
 
 from scorp_sumo.bundle import Bundle
-from scorp_sumo.sim.poses import heading_to_sumo_angle
+from scorp_sumo.sim.poses import to_sumo
 
 BACKGROUNDS = ("log", "sumo", "replay")
 # speedMode bits: 1 safe speed, 8 right of way at junctions (red lights included, where there is room to
@@ -65,8 +65,8 @@ class LogGuidance:
         self.last = np.where(self.valid.any(axis=1), self.valid.shape[1] - 1 - np.argmax(self.valid[:, ::-1], 1), -1)
         heading = t.heading[rows].astype(np.float64)
         self.unit = np.stack([np.cos(heading), np.sin(heading)], axis=-1)  # (R, S, 2)
-        self.front = np.stack([t.x[rows], t.y[rows]], axis=-1) + 0.5 * t.length[rows, :, None] * self.unit
-        self.angle = heading_to_sumo_angle(heading)
+        fx, fy, self.angle = to_sumo(t.x[rows], t.y[rows], heading, t.length[rows])
+        self.front = np.stack([fx, fy], axis=-1)  # (R, S, 2)
         self.speed = _smoothed_speed(self.front, self.valid, dt, np.hypot(t.vx[rows], t.vy[rows]).astype(np.float64))
         self.lane_edge, self.lane_index = _logged_lanes(net, self.front, self.unit, self.valid)
         # At junctions the log settled who went first among the logged agents (the replayed ones too: a
