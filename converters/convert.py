@@ -1,17 +1,21 @@
-"""`scorp convert`: WOMD scenarios → scenario bundles, one process per worker.
+"""`scorp convert`: WOMD scenarios → scenario bundles, one process per worker or one Ray task per record.
 
 Per scenario: decode → classify agents → SUMO network → map-match vehicles to routes → write
 routes, sumocfg, logged tracks, map polylines, signal table → check the log's fidelity and run
 SUMO over the bundle → report.json and bundle.json. The bundle folder appears only when complete
 (temporary folder, then rename); a failing scenario leaves nothing behind and the others go on.
+On Ray (``pip install 'scorp-sumo[ray]'``) the tasks write straight into the output folder, so a
+cluster of several machines needs that folder, and the inputs, on a filesystem they all share.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
+import os
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -37,6 +41,7 @@ from converters.errors import ConversionError, RecordError
 from converters.geometry.boxes import box_corners
 from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
+from converters.ray_cluster import init_ray
 from converters.routes import LaneIndex, RouteConfig, RouteError, VehicleRoute, front_of, match_vehicle, routes_xml
 from converters.sumo_net import NetworkConfig, NetworkResult, build_network, signal_row
 from converters.sumo_net.signals import signal_program_xml
@@ -314,11 +319,13 @@ def jobs(paths: list[Path]) -> Iterator[tuple[str, int] | Outcome]:
             yield str(path), i
 
 
-def convert_record(source: str, record: int, out_root: Path, configs: Configs, force: bool) -> Outcome:
-    """Worker entry point: decode one record and convert it; every failure becomes an Outcome."""
+def convert_record(source: str, record: int, out_root: Path, configs: Configs, force: bool,
+                   base: str | None = None) -> Outcome:
+    """Worker entry point: decode one record and convert it; every failure becomes an Outcome. A relative
+    ``source`` is read from folder ``base`` when given (a Ray task's working folder is not the caller's)."""
     t0 = time.perf_counter()
     try:
-        scenario = read_scenario(source, record)
+        scenario = read_scenario(Path(base, source) if base else source, record)
     except RecordError as err:
         return Outcome(source, record, "invalid", message=str(err))
     decode_s = time.perf_counter() - t0
@@ -332,12 +339,21 @@ def convert_record(source: str, record: int, out_root: Path, configs: Configs, f
     return Outcome(**{**asdict(outcome), "seconds": {"decode": round(decode_s, 4), **outcome.seconds}})
 
 
-def convert_all(paths: list[Path], out_root: Path, configs: Configs, workers: int = 1,
-                force: bool = False) -> Iterator[Outcome]:
-    """Convert every record of ``paths``; yields outcomes as they finish (one process per worker)."""
+def convert_all(paths: list[Path], out_root: Path, configs: Configs, workers: int | None = 1,
+                force: bool = False, use_ray: bool = False, ray_address: str | None = None) -> Iterator[Outcome]:
+    """Convert every record of ``paths``; yields outcomes as they finish.
+
+    One process per worker, or with ``use_ray`` (implied by ``ray_address``) one Ray task per record on the
+    cluster at ``ray_address`` (a local one when None and RAY_ADDRESS is unset); there ``workers`` caps the
+    records in flight (None: twice the cluster's CPUs). Ray tasks write their bundles straight into
+    ``out_root``: on several machines it must be on a filesystem they share, as must the inputs.
+    """
     out_root = Path(out_root)
     work = list(jobs(paths))
-    if workers <= 1:
+    if use_ray or ray_address is not None:
+        yield from convert_on_ray(work, out_root, configs, force, init_ray(ray_address), workers)
+        return
+    if workers is None or workers <= 1:
         for job in work:
             yield job if isinstance(job, Outcome) else convert_record(*job, out_root, configs, force)
         return
@@ -354,6 +370,52 @@ def convert_all(paths: list[Path], out_root: Path, configs: Configs, workers: in
                 yield future.result()
             except Exception as err:
                 yield Outcome(source, record, "failed", message=f"{source}: record {record}: worker died ({err})")
+
+
+def convert_on_ray(work: list[tuple[str, int] | Outcome], out_root: Path, configs: Configs, force: bool, ray,
+                   in_flight: int | None = None,
+                   task: Callable[..., Outcome] = convert_record) -> Iterator[Outcome]:
+    """``jobs()``'s work as one Ray task per record (``task(source, record, out_root, configs, force, base)``,
+    one CPU each, not retried), at most ``in_flight`` at once (None: twice the cluster's CPUs). A task that
+    dies or raises becomes a failed Outcome; closing the iterator early cancels the tasks still pending."""
+    remote = ray.remote(num_cpus=1, max_retries=0)(task)
+    out_root, base = out_root.resolve(), os.getcwd()
+    configs_ref = ray.put(configs)
+    if in_flight is None:
+        in_flight = 2 * max(1, int(ray.cluster_resources().get("CPU", 1)))
+    pending: dict = {}
+    todo = iter(work)
+    try:
+        while True:
+            for job in todo:
+                if isinstance(job, Outcome):
+                    yield job
+                    continue
+                pending[remote.remote(*job, out_root, configs_ref, force, base)] = job
+                if len(pending) >= max(1, in_flight):
+                    break
+            if not pending:
+                return
+            (done,), _ = ray.wait(list(pending), num_returns=1)
+            source, record = pending.pop(done)
+            try:
+                yield ray.get(done)
+            except ray.exceptions.RayError as err:
+                what = "raised" if isinstance(err, ray.exceptions.RayTaskError) else "died"
+                yield Outcome(source, record, "failed", message=f"{source}: record {record}: Ray task {what} "
+                                                                f"({_first_line(err)})")
+    finally:  # a running task is interrupted, not killed, so that it removes its temporary folder
+        for ref in pending:
+            with contextlib.suppress(Exception):  # Ray may be shut down already
+                ray.cancel(ref)
+
+
+def _first_line(err: BaseException) -> str:
+    cause = getattr(err, "cause", None)  # a RayTaskError wraps what the task raised, traceback and all
+    if isinstance(cause, BaseException):
+        err = cause
+    text = next((line.strip() for line in str(err).splitlines() if line.strip()), "")
+    return f"{type(err).__name__}: {text}" if text else type(err).__name__
 
 
 def summary_line(outcomes: list[Outcome]) -> str:

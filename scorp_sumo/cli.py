@@ -66,7 +66,8 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     total = sum(1 for _ in jobs(paths))
     outcomes = []
     with tqdm(total=total, unit="scenario", desc="convert", disable=None, file=sys.stderr) as bar:
-        for outcome in convert_all(paths, args.out, configs, args.workers, args.force):
+        for outcome in convert_all(paths, args.out, configs, args.workers, args.force, use_ray=args.ray,
+                                   ray_address=args.ray_address):
             outcomes.append(outcome)
             bar.update(1)
             if outcome.status == "failed" or (outcome.status == "invalid" and not args.skip_invalid):
@@ -90,10 +91,21 @@ def _add_convert(sub: argparse._SubParsersAction, text: str) -> None:
                        description="Convert every scenario of the given WOMD TFRecord files into a scenario "
                                    "bundle (SUMO net, routes, sumocfg, logged tracks, map, signals, report) "
                                    "under --out. Complete bundles are skipped unless --force; a failing "
-                                   "scenario is reported and the others go on; the exit code is 1 if any failed.")
+                                   "scenario is reported and the others go on; the exit code is 1 if any failed. "
+                                   "--ray spreads the scenarios over a Ray cluster (the filesystem of --out "
+                                   "shared by its machines).")
     p.add_argument("inputs", nargs="+", type=Path, help="TFRecord files (or folders of them)")
     p.add_argument("--out", type=Path, required=True, help="folder that receives one bundle folder per scenario")
-    p.add_argument("--workers", type=int, default=1, help="worker processes (default: 1)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="worker processes (default: 1); with --ray, the most scenarios in flight at once "
+                        "(default: twice the cluster's CPUs)")
+    p.add_argument("--ray", action="store_true",
+                   help="one Ray task per scenario (pip install 'scorp-sumo[ray]'), on a local Ray or the "
+                        "cluster of --ray-address; each task writes its bundle straight into --out, so on several "
+                        "machines --out and the inputs must be on a filesystem they all share")
+    p.add_argument("--ray-address", metavar="ADDR", default=None,
+                   help="address of a running Ray cluster (e.g. auto, or HEAD:6379); implies --ray "
+                        "(default: RAY_ADDRESS if set, else a local Ray)")
     p.add_argument("--force", action="store_true", help="rebuild bundles that are already complete")
     p.add_argument("--skip-invalid", action="store_true",
                    help="skip bad records (reported) instead of counting them as failures")

@@ -200,14 +200,9 @@ class RayWorkerPool:
 
     def __init__(self, num_workers: int, config: SimConfig = SimConfig(), address: str | None = None,
                  runtime_env: dict | None = None) -> None:
-        import ray
+        from converters.ray_cluster import init_ray
 
-        if not ray.is_initialized():
-            if address is None:  # a local cluster stays on the loopback interface
-                ray.init(include_dashboard=False, log_to_driver=False, _node_ip_address="127.0.0.1",
-                         runtime_env=runtime_env)
-            else:
-                ray.init(address=address, log_to_driver=False, runtime_env=runtime_env)
+        ray = init_ray(address, runtime_env=runtime_env)
         self._ray = ray
         self.config = config
         self._remote = ray.remote(num_cpus=1, max_restarts=0)(_RayWorker)
