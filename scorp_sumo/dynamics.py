@@ -21,6 +21,11 @@ import torch
 from torch import nn
 
 DT = 0.1
+# Physical control limits (m/s², rad/s) for imitation targets: hard braking to SUMO's emergency
+# deceleration, strong acceleration, a tight turn. Logged steps beyond them (a lane change that SUMO
+# makes in one step, a position glitch) are followed as closely as the limits allow instead.
+ACCEL_LIMITS = (-9.0, 6.0)
+MAX_YAW_RATE = 1.2
 
 
 def wrap_angle(angle: torch.Tensor) -> torch.Tensor:
@@ -37,14 +42,20 @@ def rollout(state: torch.Tensor, controls: torch.Tensor, dt: float = DT) -> torc
     return torch.stack([x, y, wrap_angle(heading), speed], dim=-1)  # (..., T, 4)
 
 
-def inverse(states: torch.Tensor, valid: torch.Tensor, dt: float = DT,
-            min_speed: float = 0.5) -> tuple[torch.Tensor, torch.Tensor]:
+def inverse(states: torch.Tensor, valid: torch.Tensor, dt: float = DT, min_speed: float = 0.5,
+            accel_limits: tuple[float, float] = (-math.inf, math.inf),
+            max_yaw_rate: float = math.inf) -> tuple[torch.Tensor, torch.Tensor]:
     """Controls that reproduce logged positions: states (..., T+1, 3 or 4), valid (..., T+1).
 
     The last dimension is (x, y, heading[, speed]); without a logged speed the initial speed is
     taken from the first displacement. Returns controls (..., T, 2) and their validity (..., T):
     a control is valid where both of its end states are; after a gap the tracked state restarts
     from the log. Below ``min_speed`` the heading from displacement is not trusted (see module doc).
+    Controls are clamped to ``accel_limits`` and ±``max_yaw_rate`` (unbounded by default: exact
+    inverse). Where the exact control is beyond them, and while the tracked state is then off the log
+    by more than 5 cm, it pursues the logged position 1 s ahead at the logged speed (pure pursuit,
+    stable where aiming at the next step would oscillate): a one-step lane change becomes a lane
+    change within the limits.
     """
     pos, head = states[..., :2], states[..., 2]  # (..., T+1, 2), (..., T+1)
     steps = states.shape[-2] - 1
@@ -54,6 +65,8 @@ def inverse(states: torch.Tensor, valid: torch.Tensor, dt: float = DT,
         d = torch.cat([pos[..., 1:, :] - pos[..., :-1, :], torch.zeros_like(pos[..., :1, :])], dim=-2)
         speed0 = (d[..., 0] * torch.cos(head) + d[..., 1] * torch.sin(head)) / dt
     pair_valid = valid[..., :-1] & valid[..., 1:]  # (..., T)
+    bounded = max(-accel_limits[0], accel_limits[1], max_yaw_rate) < math.inf
+    lookahead, off_log = 10, 0.05  # steps, m
     cur_p, cur_h, cur_v = pos[..., 0, :], head[..., 0], speed0[..., 0]
     controls = []
     for t in range(steps):
@@ -71,9 +84,18 @@ def inverse(states: torch.Tensor, valid: torch.Tensor, dt: float = DT,
         new_h = torch.where(moving, torch.where(forward, along, along + math.pi), ref)
         new_v = torch.where(moving, torch.where(forward, dist, -dist),
                             d[..., 0] * torch.cos(ref) + d[..., 1] * torch.sin(ref)) / dt
+        if bounded:  # beyond the limits, or off the log after such a step: pure pursuit of the log 1 s ahead
+            j = min(t + lookahead, steps)
+            aim = torch.where(valid[..., j, None], pos[..., j, :], pos[..., t + 1, :]) - cur_p  # (..., 2)
+            back = speed0[..., t + 1] < 0
+            accel, yaw_rate = (new_v - cur_v) / dt, wrap_angle(new_h - cur_h) / dt
+            beyond = (accel < accel_limits[0]) | (accel > accel_limits[1]) | (yaw_rate.abs() > max_yaw_rate)
+            pursue = moving & (beyond | (torch.linalg.vector_norm(pos[..., t, :] - cur_p, dim=-1) > off_log))
+            new_h = torch.where(pursue, torch.atan2(aim[..., 1], aim[..., 0]) + back * math.pi, new_h)
+            new_v = torch.where(pursue, speed0[..., t + 1], new_v)
         ok = pair_valid[..., t]
-        accel = torch.where(ok, (new_v - cur_v) / dt, 0.0)
-        yaw_rate = torch.where(ok, wrap_angle(new_h - cur_h) / dt, 0.0)
+        accel = torch.where(ok, ((new_v - cur_v) / dt).clamp(*accel_limits), 0.0)
+        yaw_rate = torch.where(ok, (wrap_angle(new_h - cur_h) / dt).clamp(-max_yaw_rate, max_yaw_rate), 0.0)
         controls.append(torch.stack([accel, yaw_rate], dim=-1))
         # Advance exactly as `rollout` does (same arithmetic), so positions are reproduced.
         cur_h = cur_h + yaw_rate * dt
@@ -113,11 +135,16 @@ class ControlNormalizer(nn.Module):
                              persistent=False)
 
     @classmethod
-    def fit(cls, controls: torch.Tensor, valid: torch.Tensor, min_std: float = 1e-3) -> ControlNormalizer:
-        """From controls (..., 2) and their validity (...)."""
+    def fit(cls, controls: torch.Tensor, valid: torch.Tensor, min_std: float = 1e-3,
+            tail: float = 1e-3) -> ControlNormalizer:
+        """From controls (..., 2) and their validity (...): mean and std of the values winsorised at
+        the ``tail`` and 1 - ``tail`` quantiles per dimension, so that a few extreme steps do not set the
+        scale of the noise for all others."""
         values = controls[valid].double()  # (n, 2)
         if values.shape[0] < 2:
             raise ValueError("ControlNormalizer.fit: fewer than two valid controls")
+        lo, hi = torch.quantile(values, tail, dim=0), torch.quantile(values, 1 - tail, dim=0)  # (2,), (2,)
+        values = torch.minimum(torch.maximum(values, lo), hi)
         return cls(values.mean(0), values.std(0).clamp_min(min_std))
 
     def normalize(self, controls: torch.Tensor) -> torch.Tensor:

@@ -1,57 +1,73 @@
-"""Score the pre-trained `small` planner on held-out generated scenes (written by scripts/make_checkpoint.py).
+"""Score the pre-trained `small` planner on held-out networks and on the real WOMD record, beside its baselines.
 
-    python scripts/eval_pretrained.py [--checkpoint networks/checkpoints/small.pt] [--bundles DIR]
+    python scripts/eval_pretrained.py [--checkpoint networks/checkpoints/small.pt] [--work runs/make_checkpoint]
 
-Open loop: ADE over the plan horizon (T_p steps) of the controlled agents against the recording,
-for the planner (mean over --samples plans of G=1 each) and for constant velocity, and their ratio.
-Closed loop: the planner drives the CAVs (roles: SDC and tracks_to_predict) in the co-simulation for
-8 s episodes, replanning every second and executing the first T_a = 10 steps of each plan; CR, OR, AS
-(scorp_sumo.metrics.episode_metrics) as mean ± std over episodes.
+The split is the one scripts/make_checkpoint.py wrote (WORK/split.json): held-out windows come from
+networks that no training window saw, and the real WOMD record (../shared/womd/, converted here with
+`scorp convert`'s defaults) was never used in training. Open loop: ADE over the plan horizon (T_p
+steps, every valid step) of the controlled agents (the first N_a/2 vehicles a closed loop could hand
+to the planner, at every 5th log step) for the planner (mean over --samples plans), constant velocity
+and the nearest-neighbour lookup over the training windows (`scorp_sumo.planner.baselines`), with the
+planner's ratio to each. Closed loop: the planner drives the CAVs (roles: SDC and tracks_to_predict)
+in the co-simulation for 8 s episodes on held-out windows spread over the held-out networks, replanning
+every second and executing the first T_a = 10 steps of each plan; beside it constant velocity and the
+log (the recorded poses) drive them; CR, OR, AS, ADE as mean ± std over episodes. Figures go to WORK/eval.json.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from converters.bundle_format import write_json
+from converters.convert import Configs, convert_all
 from converters.geometry.drivable import drivable_area
 from scorp_sumo.dynamics import from_frame
 from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
 from scorp_sumo.planner import Planner
+from scorp_sumo.planner.baselines import NearestNeighbour, constant_velocity
 from scorp_sumo.scene import build_context
 from scorp_sumo.sim.background import BACKGROUNDS
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import stack_snapshots
-from scorp_sumo.train.data import BundleDataset, bundle_folders, scene_config
+from scorp_sumo.train.data import BundleDataset, scene_config
 
 ROOT = Path(__file__).resolve().parents[1]
+REAL = ROOT.parent / "shared/womd/motion_data_one_scenario.tfrecord"
 
 
-def open_loop(planner: Planner, folders: list[Path], samples: int) -> tuple[float, float]:
-    """(planner ADE, constant-velocity ADE) in metres over the plan horizon, controlled agents, valid steps."""
-    data = BundleDataset(folders, planner.config, steps_every=10)
-    t = planner.config.plan_steps
-    steps = torch.arange(1, t + 1) * planner.config.dt  # (T,)
-    err_p, err_cv = [], []
+def open_loop(planner: Planner, data: BundleDataset, nearest: NearestNeighbour, samples: int) -> dict[str, float]:
+    """ADE (m) over the plan horizon of the controlled agents' valid steps: planner, cv, nn, and counts."""
+    t, dt = planner.config.plan_steps, planner.config.dt
+    errors: dict[str, list[torch.Tensor]] = {"planner": [], "cv": [], "nn": []}
     for i in range(len(data)):
         ctx = data[i]
         mask = ctx.target_valid[:, :, :t] & (ctx.agent_valid & ctx.agent_controlled)[..., None]  # (1, A, T)
-        target = ctx.target_pose[:, :, :t, :2]
+        target = ctx.target_pose[:, :, :t, :2]  # (1, A, T, 2)
         plans = [planner.plan(ctx, generator=torch.Generator().manual_seed(1000 * i + s)).states[:, 0, ..., :2]
                  for s in range(samples)]
-        err_p.append(torch.stack([(p - target).norm(dim=-1)[mask] for p in plans]).mean(0))
-        pose, v = ctx.agent_pose, ctx.agent_speed
-        cv = pose[..., None, :2] + (v[..., None] * steps)[..., None] * torch.stack(
-            [torch.cos(pose[..., 2]), torch.sin(pose[..., 2])], -1)[..., None, :]  # (1, A, T, 2)
-        err_cv.append((cv - target).norm(dim=-1)[mask])
-    return torch.cat(err_p).mean().item(), torch.cat(err_cv).mean().item()
+        errors["planner"].append(torch.stack([(p - target).norm(dim=-1)[mask] for p in plans]).mean(0))
+        errors["cv"].append((constant_velocity(ctx, t, dt) - target).norm(dim=-1)[mask])
+        errors["nn"].append((nearest.predict(ctx) - target).norm(dim=-1)[mask])
+    ade = {k: torch.cat(v).mean().item() for k, v in errors.items()}
+    ade["points"] = int(sum(e.numel() for e in errors["cv"]))
+    ade["scenes"] = len(data)
+    return ade
 
 
-def episode(planner: Planner, folder: Path, seed: int, background: str) -> dict[str, float]:
-    """One closed-loop episode; the metrics of scorp_sumo.metrics.episode_metrics."""
+def report(name: str, ade: dict[str, float]) -> str:
+    return (f"open loop, {name} ({ade['scenes']} scenes, {ade['points']} agent-steps): ADE planner "
+            f"{ade['planner']:.3f} m, constant velocity {ade['cv']:.3f} m, nearest neighbour {ade['nn']:.3f} m; "
+            f"planner/cv {ade['planner'] / ade['cv']:.3f}, planner/nn {ade['planner'] / ade['nn']:.3f}")
+
+
+def episode(planner: Planner, folder: Path, seed: int, background: str, driver: str = "planner") -> dict[str, float]:
+    """One closed-loop episode with the CAVs driven by ``driver`` (planner, cv: constant velocity, log: the
+    logged poses, the reference of ADE); the metrics of scorp_sumo.metrics.episode_metrics."""
     cfg = planner.config
     config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=8.0,
                        polyline_points=cfg.num_points, background=background)
@@ -61,26 +77,37 @@ def episode(planner: Planner, folder: Path, seed: int, background: str) -> dict[
         roadmap = sim.roadmap
         road = OffroadMap.build(drivable_area(sim.net))
         a = len(sim.cav_ids)
+        ref, ref_valid = sim.reference
         snaps = [snap]
         generator = torch.Generator().manual_seed(seed)
+        t = np.arange(1, cfg.exec_steps + 1) * cfg.dt  # (T_a,)
         while len(snaps) <= config.episode_steps:
-            ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
-            out = planner.plan(ctx, generator=generator)
-            states = out.states[0, 0, :, : cfg.exec_steps].double()  # (A_ctx, T_a, 4) scene frame
-            world = from_frame(states[..., :3], ctx.frame[0])
-            plan = np.zeros((a, cfg.exec_steps, 4))
             current = np.stack([snap.agents.x[:a], snap.agents.y[:a], snap.agents.heading[:a],
-                                snap.agents.speed[:a]], -1)
-            plan[:] = current[:, None]
-            for row, idx in enumerate(chosen):
-                if idx < a:  # a CAV row of the snapshot
-                    plan[idx, :, :3], plan[idx, :, 3] = world[row].numpy(), states[row, :, 3].numpy()
+                                snap.agents.speed[:a]], -1)  # (A, 4)
+            plan = np.repeat(current[:, None], cfg.exec_steps, 1)  # (A, T_a, 4)
+            k = len(snaps) - 1
+            if driver == "cv":
+                step = current[:, None, 3, None] * t[None, :, None]  # (A, T_a, 1)
+                plan[..., :2] += step * np.stack([np.cos(current[:, 2]), np.sin(current[:, 2])], -1)[:, None]
+            elif driver == "log":
+                span = min(cfg.exec_steps, ref.shape[1] - k)
+                ok = ref_valid[:, k:k + span, None]
+                plan[:, :span, :3] = np.where(ok, ref[:, k:k + span], plan[:, :span, :3])
+                path = np.concatenate([current[:, None, :2], plan[:, :span, :2]], 1)  # (A, span + 1, 2)
+                plan[:, :span, 3] = np.linalg.norm(np.diff(path, axis=1), axis=-1) / cfg.dt  # the logged speed
+            else:
+                ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
+                out = planner.plan(ctx, generator=generator)
+                states = out.states[0, 0, :, : cfg.exec_steps].double()  # (A_ctx, T_a, 4) scene frame
+                world = from_frame(states[..., :3], ctx.frame[0])
+                for row, idx in enumerate(chosen):
+                    if idx < a:  # a CAV row of the snapshot
+                        plan[idx, :, :3], plan[idx, :, 3] = world[row].numpy(), states[row, :, 3].numpy()
             steps = min(cfg.exec_steps, config.episode_steps + 1 - len(snaps))
             snaps += sim.execute(plan[:, :steps])
             snap = snaps[-1]
     s = len(snaps)
     ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
-    ref, ref_valid = sim.reference
     ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
     ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)
     return episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok).values
@@ -89,24 +116,51 @@ def episode(planner: Planner, folder: Path, seed: int, background: str) -> dict[
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--checkpoint", type=Path, default=ROOT / "networks/checkpoints/small.pt")
-    parser.add_argument("--bundles", type=Path, default=ROOT / "runs/make_checkpoint/held_out")
+    parser.add_argument("--work", type=Path, default=ROOT / "runs/make_checkpoint",
+                        help="what scripts/make_checkpoint.py wrote (split.json, train/, held_out/)")
     parser.add_argument("--samples", type=int, default=4, help="plans averaged per scene for the open-loop ADE")
     parser.add_argument("--episodes", type=int, default=12, help="closed-loop episodes (held-out bundles)")
     parser.add_argument("--background", choices=BACKGROUNDS, default=SimConfig.background,
                         help="what the bundles' routed vehicles do (SimConfig.background)")
     args = parser.parse_args()
     torch.set_num_threads(2)
+    split_file = args.work / "split.json"
+    if not split_file.is_file():
+        raise SystemExit(f"{split_file}: no split (run scripts/make_checkpoint.py first)")
+    split = json.loads(split_file.read_text())
     planner = Planner.from_checkpoint(args.checkpoint)
-    folders = bundle_folders(args.bundles)
-    if not folders:
-        raise SystemExit(f"{args.bundles}: no bundles (run scripts/make_checkpoint.py first)")
-    ade_p, ade_cv = open_loop(planner, folders, args.samples)
-    print(f"open loop, {len(folders)} held-out windows, {planner.config.plan_steps} steps: ADE planner "
-          f"{ade_p:.3f} m, constant velocity {ade_cv:.3f} m, ratio {ade_p / ade_cv:.3f}")
-    rows = [episode(planner, f, i, args.background) for i, f in enumerate(folders[: args.episodes])]
-    agg = aggregate(rows)
-    print(f"closed loop, {len(rows)} episodes of 8 s, replanning at 1 Hz: "
-          f"{format_aggregate({k: agg[k] for k in ('CR', 'OR', 'AS')})}")
+    cfg = planner.config
+    train_data = BundleDataset([args.work / "train" / n for n in split["train_bundles"]], cfg, steps_every=10)
+    nearest = NearestNeighbour([train_data[i] for i in range(len(train_data))], cfg.plan_steps)
+    print(f"split {split_file}: {len(split['train'])} training networks, {len(split['held_out'])} held-out networks "
+          f"(disjoint by network digest); nearest-neighbour table of {len(nearest)} training states")
+    held = [args.work / "held_out" / n for n in split["held_out_bundles"]]
+    results = {"split": str(split_file), "checkpoint": str(args.checkpoint)}
+    sets = {"held-out networks": held}
+    if REAL.is_file():
+        womd = args.work / "womd_eval"
+        (outcome,) = convert_all([REAL], womd, Configs())
+        if outcome.status not in ("converted", "skipped"):
+            raise SystemExit(f"{REAL}: {outcome.message}")
+        sets["real WOMD record"] = [womd / outcome.folder]
+    else:
+        print(f"{REAL}: not found; the real-record row is left out")
+    for name, folders in sets.items():
+        ade = open_loop(planner, BundleDataset(folders, cfg, steps_every=5, controlled="first"), nearest, args.samples)
+        results[name] = ade
+        print(report(name, ade))
+    chosen = held[:: max(1, len(held) // args.episodes)][: args.episodes]  # spread over the held-out networks
+    results["closed loop"] = {}
+    for driver in ("planner", "cv", "log"):
+        rows = [episode(planner, f, i, args.background, driver) for i, f in enumerate(chosen)]
+        agg = aggregate(rows)
+        results["closed loop"][driver] = {k: list(agg[k]) for k in ("CR", "OR", "AS", "ADE")}
+        networks = len({f.name.split("-")[0] for f in chosen})
+        print(f"closed loop, {driver}: {len(rows)} held-out episodes of 8 s on {networks} networks, replanning at "
+              f"1 Hz: {format_aggregate({k: agg[k] for k in ('CR', 'OR', 'AS', 'ADE')})}")
+    tmp = args.work / "eval.json.tmp"
+    write_json(tmp, results)
+    tmp.replace(args.work / "eval.json")
 
 
 if __name__ == "__main__":

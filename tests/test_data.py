@@ -14,7 +14,7 @@ from scorp_sumo.bundle import load_bundle
 from scorp_sumo.planner import get_preset
 from scorp_sumo.scene import build_context
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
-from scorp_sumo.train.data import BatchedBundles, BundleDataset, in_sumo, track_keys
+from scorp_sumo.train.data import BatchedBundles, BundleDataset, controlled_order, in_sumo, max_controlled, track_keys
 from scorp_sumo.train.generate import GenerateConfig, generate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -153,3 +153,25 @@ def test_batches_are_deterministic_and_train_ready(generated: list[Path]) -> Non
     assert a.agent_valid.shape == (4, SMALL.num_agents)
     assert all(torch.equal(getattr(a, f), getattr(b, f)) for f in ("agent_pose", "map_points", "target_pose"))
     assert a.target_valid[a.agent_controlled].any()
+
+
+def test_controlled_rows_are_a_random_subset_as_in_closed_loop(generated: list[Path]) -> None:
+    limit = max_controlled(SMALL.num_agents)
+    counts = []
+    for seed in range(6):
+        scenes = BundleDataset(generated, SMALL, steps_every=20, seed=seed)
+        for i in range(len(scenes)):
+            ctx, chosen = scenes.scene(i)
+            b, k = scenes.samples[i]
+            candidates = controlled_order(scenes.bundles[b], k, SMALL.num_agents)
+            ctrl = ctx.agent_controlled[0, : len(chosen)].numpy()
+            assert set(chosen[ctrl]) <= set(candidates) and 1 <= ctrl.sum() <= limit
+            assert not ctx.agent_controlled[0, len(chosen):].any()
+            counts.append(int(ctrl.sum()))
+    assert len(set(counts)) >= 3  # the subset size varies
+    assert min(counts) == 1 and max(counts) == limit
+    first = BundleDataset(generated, SMALL, steps_every=20, controlled="first")
+    ctx, chosen = first.scene(0)
+    b, k = first.samples[0]
+    assert set(chosen[:limit]) == set(controlled_order(first.bundles[b], k, SMALL.num_agents)[:limit])
+    assert int(ctx.agent_controlled.sum()) == limit

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 
-from scorp_sumo.dynamics import ControlNormalizer, from_frame, inverse, rollout, to_frame
+from scorp_sumo.dynamics import ACCEL_LIMITS, MAX_YAW_RATE, ControlNormalizer, from_frame, inverse, rollout, to_frame
 
 REAL = Path(__file__).resolve().parents[1].parent / "shared" / "womd" / "motion_data_one_scenario.tfrecord"
 
@@ -86,3 +86,32 @@ def test_batch_shapes_frames_and_normalizer() -> None:
     norm = ControlNormalizer.fit(x, torch.ones(1000, dtype=torch.bool))
     torch.testing.assert_close(norm.denormalize(norm.normalize(x)), x)
     assert ControlNormalizer.from_dict(norm.to_dict()).std.allclose(norm.std)
+
+
+def test_bounded_inverse_follows_a_one_step_lane_change_within_the_limits() -> None:
+    # SUMO moves a vehicle to the next lane (3.2 m) within one step at 10 m/s; the exact inverse
+    # needs a yaw rate of several rad/s for it, the bounded one steers over and settles on the new lane.
+    t = torch.arange(81, dtype=torch.float64) * 0.1
+    y = torch.where(t >= 2.0, 3.2, 0.0)
+    log = torch.stack([10 * t, y, 0 * t, 10 + 0 * t], -1)[None]  # (1, 81, 4)
+    valid = torch.ones(1, 81, dtype=torch.bool)
+    exact, _ = inverse(log, valid)
+    assert exact[..., 1].abs().max() > 5.0
+    controls, control_valid = inverse(log, valid, accel_limits=ACCEL_LIMITS, max_yaw_rate=MAX_YAW_RATE)
+    assert control_valid.all()
+    assert controls[..., 0].min() >= ACCEL_LIMITS[0] and controls[..., 0].max() <= ACCEL_LIMITS[1]
+    assert controls[..., 1].abs().max() <= MAX_YAW_RATE + 1e-9
+    rolled = rollout(log[:, 0], controls)  # (1, 80, 4)
+    lateral = (rolled[0, :, 1] - log[0, 1:, 1]).abs()
+    assert lateral[:19].max() < 1e-9  # exact before the jump
+    assert lateral[50:].max() < 0.3 and (rolled[0, 50:, 3] - 10).abs().max() < 1.0  # back on the lane by 7 s
+
+
+def test_normalizer_scale_is_robust_to_a_few_extreme_controls() -> None:
+    x = torch.randn(20_000, 2, generator=torch.Generator().manual_seed(0)) * torch.tensor([1.2, 0.1])
+    valid = torch.ones(20_000, dtype=torch.bool)
+    spiked = x.clone()
+    spiked[:10, 0] = 500.0  # 0.05 % of steps from one-step position jumps
+    clean, robust = ControlNormalizer.fit(x, valid), ControlNormalizer.fit(spiked, valid)
+    assert spiked[:, 0].std() > 5 * x[:, 0].std()  # what a plain std would give
+    torch.testing.assert_close(robust.std, clean.std, rtol=0.05, atol=0)

@@ -58,6 +58,38 @@ def test_schedule_ends_and_posterior() -> None:
     assert w[-1] == 1 and w[0] == pytest.approx(0.9 ** 19)
 
 
+def test_reverse_kernel_matches_gaussian_conditioning_and_a_monte_carlo_check() -> None:
+    # Independent of the closed-form DDPM coefficients: condition the joint Gaussian of the forward
+    # process (u^{k-1}, u^k) | u^0 on u^k, with only ᾱ and α_k = ᾱ_k / ᾱ_{k-1} from the schedule.
+    d = Diffusion()
+    ab = log_snr_alpha_bar(20, 1e-9, 0.0031)  # (K+1,) float64
+    for k in range(1, 21):
+        alpha = ab[k] / ab[k - 1]
+        var_prev, var_k = 1 - ab[k - 1], 1 - ab[k]
+        cov = alpha.sqrt() * var_prev  # Cov(u^{k-1}, u^k | u^0)
+        ck = cov / var_k
+        c0 = ab[k - 1].sqrt() - ck * ab[k].sqrt()
+        var = var_prev - cov * cov / var_k
+        assert float(d.coef_noisy[k]) == pytest.approx(float(ck), rel=1e-5, abs=1e-7), k
+        assert float(d.coef_clean[k]) == pytest.approx(float(c0), rel=1e-5, abs=1e-7), k
+        assert float(d.posterior_var[k]) == pytest.approx(float(var), rel=1e-5, abs=1e-9), k
+    # And by sampling the forward chain u^0 → u^{k-1} → u^k: the regression of u^{k-1} on u^k (u^0 fixed)
+    # has the posterior's slope, intercept and residual variance.
+    g = torch.Generator().manual_seed(0)
+    for k in (3, 10, 17):
+        u0 = 0.7
+        prev = ab[k - 1].sqrt() * u0 + (1 - ab[k - 1]).sqrt() * torch.randn(400_000, generator=g, dtype=torch.float64)
+        alpha = ab[k] / ab[k - 1]
+        now = alpha.sqrt() * prev + (1 - alpha).sqrt() * torch.randn(400_000, generator=g, dtype=torch.float64)
+        slope = ((prev - prev.mean()) * (now - now.mean())).mean() / now.var()
+        intercept = prev.mean() - slope * now.mean()
+        residual = (prev - intercept - slope * now).var()
+        mean, std = d.posterior(torch.tensor([u0]), torch.tensor([0.0]), torch.tensor([k]))
+        assert float(slope) == pytest.approx(float(d.coef_noisy[k]), abs=0.01)
+        assert float(intercept) == pytest.approx(float(mean), abs=0.01)
+        assert float(residual.sqrt()) == pytest.approx(float(std), rel=0.01)
+
+
 def test_zero_init_gates_and_ablation(context) -> None:
     model = PlannerModel(TINY)
     for block in model.denoiser.blocks:

@@ -25,6 +25,7 @@ from scorp_sumo.planner.presets import PlannerConfig
 from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import SceneConfig, SceneContext, build_context
 from scorp_sumo.scene_arrays import AGENT_TYPES, AgentArrays
+from scorp_sumo.sim.cosim import SimConfig
 
 _WOMD_KIND = {1: 0, 2: 1, 3: 2}  # WOMD ObjectType → AGENT_TYPES index (others: "other")
 _VEHICLE = 1
@@ -75,16 +76,38 @@ def controlled_order(bundle: Bundle, k: int, limit: int) -> np.ndarray:
     return ok[np.lexsort((d, rank))][:limit]
 
 
-def agents_at(bundle: Bundle, k: int, controlled: np.ndarray) -> AgentArrays:
-    """Every logged track at step k as AgentArrays (N,); ``controlled``: the track indices the planner drives."""
+def max_controlled(num_agents: int) -> int:
+    """At most half the agent slots are controlled, so that a scene always shows traffic around the CAVs."""
+    return max(1, num_agents // 2)
+
+
+def controlled_subset(candidates: np.ndarray, rng: np.random.Generator, limit: int) -> np.ndarray:
+    """A random non-empty subset of ``candidates`` (kept in their order) of uniformly random size <= ``limit``.
+
+    In closed loop only the CAV rows of a scene are controlled, a few of the vehicles around them;
+    training marks a random subset controlled so that both values of the flag are learnt.
+    """
+    if candidates.size == 0:
+        return candidates
+    count = int(rng.integers(1, min(candidates.size, limit) + 1))
+    return candidates[np.sort(rng.choice(candidates.size, count, replace=False))]
+
+
+def agents_at(bundle: Bundle, k: int, controlled: np.ndarray,
+              radius: float = SimConfig.area_radius_m) -> AgentArrays:
+    """Every logged track at step k as AgentArrays (N,); ``controlled``: the track indices the planner drives.
+    Tracks farther than ``radius`` from every controlled one are invalid: a co-simulation snapshot
+    leaves them out (`SimConfig.area_radius_m`)."""
     t = bundle.tracks
     mask = np.zeros(len(t.ids), bool)
     mask[controlled] = True
+    d2 = (t.x[:, k, None] - t.x[controlled, k]) ** 2 + (t.y[:, k, None] - t.y[controlled, k]) ** 2  # (N, C)
+    near = (d2 <= radius**2).any(axis=1) if controlled.size else np.zeros(len(t.ids), bool)
     kind = np.array([_WOMD_KIND.get(int(o), len(AGENT_TYPES) - 1) for o in t.object_type], np.int64)
     return AgentArrays(
         x=t.x[:, k].astype(np.float64), y=t.y[:, k].astype(np.float64), heading=t.heading[:, k].astype(np.float64),
         speed=np.hypot(t.vx[:, k], t.vy[:, k]).astype(np.float64), length=t.length[:, k].astype(np.float64),
-        width=t.width[:, k].astype(np.float64), kind=kind, controlled=mask, valid=t.valid[:, k].copy())
+        width=t.width[:, k].astype(np.float64), kind=kind, controlled=mask, valid=t.valid[:, k] & near)
 
 
 def future_at(bundle: Bundle, k: int, steps: int) -> tuple[np.ndarray, np.ndarray]:
@@ -107,13 +130,18 @@ class BundleDataset(torch.utils.data.Dataset):
 
     paths: bundle folders. steps_every: 0 samples each bundle at its current step only; n > 0 also
     at every n-th step after it, as long as k + plan_steps stays inside the log. Bundles (or steps)
-    without a vehicle to control are left out. Built scenes are cached in memory.
+    without a vehicle to control are left out. controlled: "random" marks a random subset of the
+    vehicles SUMO drives controlled in scene i (`controlled_subset`, seeded by (seed, i)); "first"
+    the first `max_controlled` of them in `controlled_order` (evaluation). Built scenes are cached.
     """
 
-    def __init__(self, paths: Sequence[str | Path], planner_config: PlannerConfig, steps_every: int = 0) -> None:
+    def __init__(self, paths: Sequence[str | Path], planner_config: PlannerConfig, steps_every: int = 0,
+                 seed: int = 0, controlled: str = "random") -> None:
+        if controlled not in ("random", "first"):
+            raise ValueError(f"BundleDataset: controlled must be 'random' or 'first', got {controlled!r}")
         if steps_every < 0:
             raise ValueError(f"BundleDataset: steps_every must be >= 0, got {steps_every}")
-        self.planner_config = planner_config
+        self.planner_config, self.seed, self.controlled = planner_config, seed, controlled
         self.config = scene_config(planner_config)
         self.bundles = [load_bundle(p) for p in paths]
         self._maps: dict[str, RoadMap] = {}
@@ -145,7 +173,10 @@ class BundleDataset(torch.utils.data.Dataset):
         if index not in self._cache:
             b, k = self.samples[index]
             bundle, roadmap = self.bundles[b], self.roadmap(b)
-            controlled = controlled_order(bundle, k, self.config.num_agents)
+            candidates = controlled_order(bundle, k, self.config.num_agents)
+            limit = max_controlled(self.config.num_agents)
+            controlled = (candidates[:limit] if self.controlled == "first" else
+                          controlled_subset(candidates, np.random.default_rng([self.seed, index]), limit))
             future, future_valid = future_at(bundle, k, self.config.horizon)
             self._cache[index] = build_context(agents_at(bundle, k, controlled), roadmap,
                                                light_states(bundle, roadmap, k), self.config, future, future_valid)
@@ -187,4 +218,4 @@ class BatchedBundles(torch.utils.data.Dataset):
 
 
 __all__ = ["BatchedBundles", "BundleDataset", "agents_at", "bundle_folders", "collate", "controlled_order",
-           "future_at", "in_sumo", "light_states", "scene_config", "track_keys"]
+           "controlled_subset", "future_at", "in_sumo", "light_states", "max_controlled", "scene_config", "track_keys"]

@@ -8,6 +8,12 @@ trajectory (x, y, heading in each agent's frame) by a masked Smooth-L1 loss.
 The data is anything that yields SceneContext batches with targets. A map-style dataset
 (``__getitem__`` + ``__len__``) is indexed by the global step, which makes resume exact; a plain
 iterable is re-iterated when exhausted and fast-forwarded on resume.
+
+Under torchrun (DDP, WORLD_SIZE processes) each item of the data is the *global* batch of a step
+(batch_size × world scenes) and every process trains on its own contiguous slice of it; diffusion
+steps and noise are drawn for the whole global batch from one generator in the same state on every
+process, and the loss is normalised by the global count of valid elements. W processes of batch b
+therefore take the same steps as one process of batch W·b (up to float summation order).
 """
 
 from __future__ import annotations
@@ -28,7 +34,7 @@ import torch
 from torch import nn
 
 from scorp_sumo.config import add_config_arguments, config_from_args
-from scorp_sumo.dynamics import ControlNormalizer, inverse, rollout, to_frame, wrap_angle
+from scorp_sumo.dynamics import ACCEL_LIMITS, MAX_YAW_RATE, ControlNormalizer, inverse, rollout, to_frame, wrap_angle
 from scorp_sumo.planner.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
 from scorp_sumo.planner.diffusion import Diffusion
 from scorp_sumo.planner.model import PlannerModel
@@ -47,7 +53,8 @@ class TrainConfig:
     preset: str = field(default="small", metadata={"help": f"planner preset ({', '.join(PRESETS)})"})
     adaln: bool = field(default=True, metadata={"help": "AdaLN-Zero conditioning (--no-adaln: the ablation)"})
     steps: int = field(default=2000, metadata={"help": "optimiser steps in total (a resumed run continues to it)"})
-    batch_size: int = field(default=16, metadata={"help": "scenes per step and process"})
+    batch_size: int = field(default=16, metadata={
+        "help": "scenes per step and process (under torchrun a step trains on batch_size × world scenes)"})
     lr: float = field(default=2e-4, metadata={"help": "peak AdamW learning rate"})
     weight_decay: float = field(default=0.01, metadata={"help": "AdamW weight decay"})
     warmup_steps: int | None = field(default=None, metadata={"help": "linear warm-up (default: 3000, small 100)"})
@@ -63,20 +70,29 @@ class TrainConfig:
     log_every: int = field(default=10, metadata={"help": "steps between log rows"})
     device: str = field(default="auto", metadata={"help": "cpu, cuda, cuda:N or auto"})
     synthetic_batches: int = field(default=10_000, metadata={
-        "help": "batches in the synthetic dataset (with --data: batches per pass of the batch sequence)"})
-    normalizer_batches: int = field(default=20, metadata={"help": "batches used to fit the control normalizer"})
+        "help": "(global) batches in the synthetic dataset (with --data: batches per pass of the batch sequence)"})
+    normalizer_batches: int = field(default=20, metadata={
+        "help": "(global) batches used to fit the control normalizer"})
     data: str = field(default="", metadata={
-        "help": "folder of scenario bundles to imitate (scorp convert / scorp generate); empty: synthetic scenes"})
+        "help": "folder of scenario bundles to imitate (scorp convert / scorp generate), or WOMD TFRecord shards "
+                "read as they are (a file, a folder of them or a glob pattern); empty: synthetic scenes"})
     data_steps_every: int = field(default=0, metadata={
         "help": "with --data: also sample every n-th log step after the current one (0: the current step only)"})
+    data_workers: int = field(default=0, metadata={
+        "help": "DataLoader worker processes for TFRecord data (0: decode in the training process)"})
+    data_shuffle_buffer: int = field(default=256, metadata={
+        "help": "scenes in the shuffle buffer of each TFRecord data worker"})
+    data_skip_invalid: bool = field(default=False, metadata={
+        "help": "skip bad TFRecord records (with a warning) instead of stopping at the first"})
 
     def __post_init__(self) -> None:
         if self.preset not in PRESETS:
             raise ValueError(f"unknown preset {self.preset!r}; choose from {', '.join(PRESETS)}")
-        if self.data_steps_every < 0:
-            raise ValueError(f"TrainConfig.data_steps_every must be >= 0, got {self.data_steps_every}")
+        for name in ("data_steps_every", "data_workers"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"TrainConfig.{name} must be >= 0, got {getattr(self, name)}")
         for name in ("steps", "batch_size", "checkpoint_every", "log_every", "synthetic_batches",
-                     "normalizer_batches"):
+                     "normalizer_batches", "data_shuffle_buffer"):
             if getattr(self, name) < 1:
                 raise ValueError(f"TrainConfig.{name} must be >= 1, got {getattr(self, name)}")
         for name in ("warmup_steps", "decay_every"):
@@ -117,7 +133,8 @@ def lr_factor(step: int, warmup: int, decay_every: int, decay: float) -> float:
 
 
 def expert_controls(ctx: SceneContext, steps: int, dt: float) -> tuple[torch.Tensor, torch.Tensor]:
-    """Controls (B, A, T, 2) and validity (B, A, T) that reproduce the expert's first ``steps`` states."""
+    """Controls (B, A, T, 2) and validity (B, A, T) that follow the expert's first ``steps`` states within
+    the physical limits of `scorp_sumo.dynamics`."""
     if ctx.target_pose is None or ctx.target_speed is None or ctx.target_valid is None:
         raise ValueError("pre-training needs SceneContext targets (target_pose/target_speed/target_valid)")
     if ctx.target_pose.shape[2] < steps:
@@ -125,20 +142,26 @@ def expert_controls(ctx: SceneContext, steps: int, dt: float) -> tuple[torch.Ten
     future = torch.cat([ctx.target_pose[:, :, :steps], ctx.target_speed[:, :, :steps, None]], dim=-1)
     states = torch.cat([ctx.state[:, :, None], future], dim=2)  # (B, A, T+1, 4)
     valid = torch.cat([ctx.agent_valid[..., None], ctx.target_valid[:, :, :steps]], dim=2)  # (B, A, T+1)
-    return inverse(states, valid, dt)
+    return inverse(states, valid, dt, accel_limits=ACCEL_LIMITS, max_yaw_rate=MAX_YAW_RATE)
 
 
-def pretrain_loss(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ctx: SceneContext,
-                  generator: torch.Generator) -> torch.Tensor:
-    """Algorithm 1 on one batch; ``model`` is ``core`` or its DDP wrapper."""
+def pretrain_terms(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ctx: SceneContext,
+                   generator: torch.Generator, rank: int = 0, world: int = 1) -> tuple[torch.Tensor, torch.Tensor]:
+    """Algorithm 1 on one batch: the summed masked loss and the count of valid (agent, step) elements.
+
+    ``model`` is ``core`` or its DDP wrapper. ``ctx`` is slice ``rank`` of ``world`` equal slices of a
+    global batch: the diffusion steps and noise are drawn for the whole global batch (``world`` × B
+    scenes) and this slice's rows taken, so that a scene's noise does not depend on the world size.
+    """
     cfg = core.cfg
     t = cfg.plan_steps
     controls, control_valid = expert_controls(ctx, t, cfg.dt)  # (B, A, T, 2), (B, A, T)
     clean = torch.where(control_valid[..., None], core.normalizer.normalize(controls), 0.0)
     b = clean.shape[0]
     device = clean.device
-    step = torch.randint(1, cfg.diffusion_steps + 1, (b, 1), generator=generator, device=device)  # (B, 1)
-    noise = torch.randn(clean[:, None].shape, generator=generator, device=device)
+    rows = slice(rank * b, (rank + 1) * b)
+    step = torch.randint(1, cfg.diffusion_steps + 1, (b * world, 1), generator=generator, device=device)[rows]
+    noise = torch.randn((b * world, *clean[:, None].shape[1:]), generator=generator, device=device)[rows]
     noisy = diffusion.q_sample(clean[:, None], step, noise)  # (B, 1, A, T, 2)
     predicted = model(ctx, noisy, step)[:, 0].float()  # (B, A, T, 2)
     start = torch.zeros(ctx.agent_speed.shape + (4,), device=device)
@@ -148,7 +171,14 @@ def pretrain_loss(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ct
     error = torch.cat([states[..., :2] - target[..., :2], wrap_angle(states[..., 2:3] - target[..., 2:3])], -1)
     loss = nn.functional.smooth_l1_loss(error, torch.zeros_like(error), reduction="none").sum(-1)  # (B, A, T)
     mask = (ctx.target_valid[:, :, :t] & ctx.agent_valid[..., None]).float()
-    return (loss * mask).sum() / mask.sum().clamp_min(1.0)
+    return (loss * mask).sum(), mask.sum()
+
+
+def pretrain_loss(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ctx: SceneContext,
+                  generator: torch.Generator) -> torch.Tensor:
+    """Algorithm 1 on one batch in one process: the masked mean loss."""
+    total, count = pretrain_terms(model, core, diffusion, ctx, generator)
+    return total / count.clamp_min(1.0)
 
 
 def fit_normalizer(batches: Iterable[SceneContext], cfg: PlannerConfig) -> ControlNormalizer:
@@ -157,18 +187,33 @@ def fit_normalizer(batches: Iterable[SceneContext], cfg: PlannerConfig) -> Contr
                                  torch.cat([v.flatten() for v in valid]))
 
 
-def _batches(data: Iterable[SceneContext], start: int, rank: int, world: int) -> Iterator[SceneContext]:
-    """Batches from global step ``start`` on; each process takes its own share."""
+def _global_batches(data: Iterable[SceneContext], start: int) -> Iterator[SceneContext]:
+    """The global batches of the steps from ``start`` on (the same on every process)."""
     if hasattr(data, "__getitem__") and hasattr(data, "__len__"):
         for step in itertools.count(start):
-            yield data[(step * world + rank) % len(data)]  # type: ignore[index]
+            yield data[step % len(data)]  # type: ignore[index]
     else:
-        skip, index = start * world, 0
+        index = 0
         while True:
             for batch in data:
-                if index >= skip and index % world == rank:
+                if index >= start:
                     yield batch
                 index += 1
+
+
+def _batches(data: Iterable[SceneContext], start: int, rank: int, world: int) -> Iterator[SceneContext]:
+    """This process's share of each global batch from step ``start`` on: rows
+    [rank·b, (rank+1)·b) of a global batch of world·b scenes."""
+    for step, ctx in enumerate(_global_batches(data, start), start):
+        if world == 1:
+            yield ctx
+            continue
+        size = ctx.agent_valid.shape[0]
+        if size % world:
+            raise TrainingError(f"step {step}: the global batch holds {size} scenes, not a multiple of the "
+                                f"{world} processes")
+        share = size // world
+        yield ctx.index(slice(rank * share, (rank + 1) * share))
 
 
 def _device(name: str) -> torch.device:
@@ -179,8 +224,9 @@ def _device(name: str) -> torch.device:
 
 def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, planner_config: PlannerConfig | None = None,
           quiet: bool = False) -> TrainResult:
-    """Run pre-training to ``config.steps`` (from ``config.resume`` if given); returns this call's losses.
-    ``planner_config`` replaces the preset's (tests use a tiny one)."""
+    """Run pre-training to ``config.steps`` (from ``config.resume`` if given); returns this call's losses
+    (global ones under torchrun). ``planner_config`` replaces the preset's (tests use a tiny one).
+    ``data`` yields global batches: batch_size × world scenes per step, each process trains on its slice."""
     world, rank = int(os.environ.get("WORLD_SIZE", "1")), int(os.environ.get("RANK", "0"))
     device = _device(config.device)
     if world > 1:  # torchrun
@@ -194,25 +240,40 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
     pcfg = planner_config if planner_config is not None else config.planner_config()
     out = Path(config.out)
     checkpoint_path = out / "last.pt"
+    global_batch = config.batch_size * world  # scenes per step over all processes
     if data is None and config.data:
         folders = bundle_folders(config.data)
-        if not folders:
-            raise TrainingError(f"{config.data}: no scenario bundles found")
-        data = BatchedBundles(BundleDataset(folders, pcfg, config.data_steps_every), config.batch_size,
-                              config.seed, config.synthetic_batches)
+        if folders:
+            data = BatchedBundles(BundleDataset(folders, pcfg, config.data_steps_every, config.seed), global_batch,
+                                  config.seed, config.synthetic_batches)
+        else:  # WOMD TFRecord shards, streamed as they are
+            import glob
+
+            from converters.womd.decode import scenario_files
+            from scorp_sumo.train.womd_data import WomdLoader, WomdRecords
+
+            files = scenario_files(sorted(glob.glob(config.data)) or [config.data])
+            missing = [p for p in files if not p.is_file()]
+            if missing or not files:
+                raise TrainingError(f"{missing[0] if missing else config.data}: no scenario bundles or "
+                                    "TFRecord files found")
+            data = WomdLoader(WomdRecords(files, pcfg, global_batch, config.seed, config.data_steps_every,
+                                          config.data_shuffle_buffer, config.data_skip_invalid), config.data_workers)
     elif data is None:
-        data = SyntheticSceneDataset(pcfg, config.batch_size, config.synthetic_batches, config.seed)
+        data = SyntheticSceneDataset(pcfg, global_batch, config.synthetic_batches, config.seed)
 
     torch.manual_seed(config.seed)
     resumed = load_checkpoint(config.resume, expect=pcfg) if config.resume else None
     if resumed is not None:
         normalizer = ControlNormalizer.from_dict(resumed["normalizer"])
     else:
-        normalizer = fit_normalizer(itertools.islice(_batches(data, 0, 0, 1), config.normalizer_batches), pcfg)
+        # Every process fits it from the same global batches.
+        normalizer = fit_normalizer(itertools.islice(_global_batches(data, 0), config.normalizer_batches), pcfg)
     core = PlannerModel(pcfg, normalizer).to(device)
     optimizer = torch.optim.AdamW(core.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    # Steps and noise are drawn for the global batch: the generator is in the same state on every process.
     generator = torch.Generator(device=device)
-    generator.manual_seed(config.seed * world + rank)
+    generator.manual_seed(config.seed)
     start = 0
     if resumed is not None:
         try:
@@ -220,7 +281,7 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
             optimizer.load_state_dict(resumed["optimizer"])
         except (RuntimeError, ValueError, KeyError) as err:
             raise CheckpointError(f"{config.resume}: cannot resume ({str(err).splitlines()[0]})") from None
-        generator.set_state(resumed["rng"][rank % len(resumed["rng"])].cpu())
+        generator.set_state(resumed["rng"][0].cpu())
         start = int(resumed["step"])
     model: nn.Module = core
     if world > 1:
@@ -231,14 +292,10 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
     main = rank == 0
 
     def save(step: int) -> None:
-        states = [generator.get_state()]
-        if world > 1:
-            states = [torch.empty_like(states[0]) for _ in range(world)]
-            torch.distributed.all_gather_object(states, generator.get_state())
         if main:
             save_checkpoint(checkpoint_path, {
                 "config": pcfg.to_dict(), "model": core.state_dict(), "normalizer": normalizer.to_dict(),
-                "step": step, "optimizer": optimizer.state_dict(), "rng": [s.cpu() for s in states],
+                "step": step, "optimizer": optimizer.state_dict(), "rng": [generator.get_state().cpu()],
                 "schedule": {"lr": config.lr, "warmup": warmup, "decay_every": decay_every, "decay": config.decay()},
                 "train_config": dataclasses.asdict(config)})
 
@@ -272,8 +329,15 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
             for group in optimizer.param_groups:
                 group["lr"] = lr
             with torch.autocast(device.type, dtype=torch.bfloat16, enabled=use_bf16):
-                loss = pretrain_loss(model, core, diffusion, ctx, generator)
-            value = loss.item()
+                total, count = pretrain_terms(model, core, diffusion, ctx, generator, rank, world)
+            global_total, global_count = total.detach(), count
+            if world > 1:  # the global masked mean: DDP averages the gradients of total · world / global count
+                sums = torch.stack([global_total.float(), global_count.float()])
+                torch.distributed.all_reduce(sums)
+                global_total, global_count = sums[0], sums[1]
+            denominator = global_count.clamp_min(1.0)
+            loss = total * world / denominator if world > 1 else total / denominator
+            value = (global_total / denominator).item()
             if not math.isfinite(value):
                 raise TrainingError(f"step {step}: loss is {value}; stopped (checkpoint {checkpoint_path} "
                                     "is from before this step)")
