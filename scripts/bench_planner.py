@@ -1,16 +1,24 @@
 """Planner latency and pre-training throughput on this machine, against a FLOP-count bound.
 
 One planning step = encode the scene once + K denoising steps for G candidates × N_a agents. The
-FLOPs of that same computation (torch.utils.flop_counter: matmuls only) divided by the measured
-rate of a large float32 matmul give the time the matmul work alone would take; the ratio
-measured / bound says how far from compute-bound the rest (attention glue, gathers, small ops) is.
+FLOPs of that same computation (torch.utils.flop_counter: matmuls only; the model computes no
+redundant work, see `scorp_sumo.planner.model.RelativeAttention`) divided by the measured rate of a
+large float32 matmul give the time the matmul work alone would take; the ratio measured / bound
+says how far from compute-bound the rest (attention glue, gathers, small ops) is. Every figure is
+printed with 1 and with 2 threads. Then the post-training likelihood call: peak memory (resident set
+growth, in a forked child) of log-likelihood + backward for a mini-batch of B = 16 sampled
+(candidate, denoising step) pairs of the paper preset, against all G × K transitions of the chain.
 
-    python scripts/bench_planner.py [--presets small paper] [--candidates 10] [--repeats 3]
+    python scripts/bench_planner.py [--presets small paper] [--candidates 10] [--repeats 3] [--threads 1 2]
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import resource
+import subprocess
+import sys
 import time
 
 import torch
@@ -45,13 +53,57 @@ def flops(fn) -> int:
     return counter.get_total_flops()
 
 
+def likelihood_memory(candidates: int, pairs: int, mode: str) -> float:
+    """Resident-set growth (MB) of one log-likelihood + backward of the paper preset: ``mode`` "pairs" (a
+    mini-batch of sampled pairs) or "full" (all G x K transitions). Run in a fresh process (see main)."""
+    cfg = get_preset("paper")
+    planner = Planner(cfg)
+    ctx = SyntheticSceneDataset(cfg, 1, 1)[0]
+    out = planner.plan(ctx, candidates, torch.Generator().manual_seed(0), return_chain=True)
+    agents = ctx.agent_valid & ctx.agent_controlled
+    g = torch.Generator().manual_seed(1)
+    candidate = torch.randint(0, candidates, (1, pairs), generator=g)
+    position = torch.randint(0, cfg.diffusion_steps, (1, pairs), generator=g)
+    with open("/proc/self/statm") as f:
+        start = int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    if mode == "pairs":
+        planner.transition_log_prob(ctx, out.chain, candidate, position, agents).sum().backward()
+    else:
+        planner.chain_log_prob(ctx, out.chain).sum().backward()
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 - start
+
+
+def memory_report(candidates: int, pairs: int) -> None:
+    def probe(mode: str) -> float:
+        cmd = [sys.executable, __file__, "--memory-probe", mode, "--candidates", str(candidates), "--pairs", str(pairs)]
+        return float(subprocess.run(cmd, capture_output=True, text=True, check=True).stdout.split()[-1])
+
+    mini, full = probe("pairs"), probe("full")
+    print(f"paper: log-likelihood + backward of {pairs} sampled (candidate, step) pairs: peak +{mini:.0f} MB; of all "
+          f"{candidates} x {get_preset('paper').diffusion_steps} transitions: peak +{full:.0f} MB "
+          f"({full / max(mini, 1.0):.1f}x)")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--presets", nargs="+", default=["small", "paper"])
     parser.add_argument("--candidates", type=int, default=10)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--train-batch", type=int, default=16)
+    parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--pairs", type=int, default=16, help="sampled pairs of the likelihood mini-batch")
+    parser.add_argument("--memory-probe", choices=["pairs", "full"], help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.memory_probe:  # the child of memory_report
+        print(f"{likelihood_memory(args.candidates, args.pairs, args.memory_probe):.1f}")
+        return
+    for threads in args.threads:
+        torch.set_num_threads(threads)
+        run(args)
+    memory_report(args.candidates, args.pairs)
+
+
+def run(args: argparse.Namespace) -> None:
     torch.manual_seed(0)
     rate = matmul_rate()
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, matmul rate {rate / 1e9:.1f} GFLOP/s")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import pytest
 import torch
@@ -10,7 +11,7 @@ import torch
 from scorp_sumo.dynamics import ControlNormalizer, rollout
 from scorp_sumo.planner import PRESETS, Diffusion, Planner, PlannerConfig, get_preset
 from scorp_sumo.planner.diffusion import log_snr_alpha_bar
-from scorp_sumo.planner.model import PlannerModel
+from scorp_sumo.planner.model import PlannerModel, gather
 from scorp_sumo.train import SyntheticSceneDataset
 
 from conftest import TINY_PLANNER
@@ -164,3 +165,62 @@ def test_checkpoint_roundtrip(tmp_path, context) -> None:
     gen = torch.Generator().manual_seed(2)
     first = planner.plan(context, 2, gen).controls
     torch.testing.assert_close(loaded.plan(context, 2, torch.Generator().manual_seed(2)).controls, first)
+
+
+def test_transition_log_prob_equals_the_full_chain_on_the_same_pairs(context) -> None:
+    planner = perturbed()
+    out = planner.plan(context, num_candidates=3, generator=torch.Generator().manual_seed(2), return_chain=True)
+    full = planner.chain_log_prob(context, out.chain)  # (B, G, K, A)
+    g = torch.Generator().manual_seed(4)
+    b, k = context.agent_valid.shape[0], planner.config.diffusion_steps
+    candidate, position = torch.randint(0, 3, (b, 6), generator=g), torch.randint(0, k, (b, 6), generator=g)
+    agents = context.agent_valid & context.agent_controlled
+    agents[0, 0] = False  # the mask decides which agents count
+    pairs = planner.transition_log_prob(context, out.chain, candidate, position, agents)  # (B, 6)
+    rows = torch.arange(b)[:, None]
+    expected = (full[rows, candidate, position] * agents[:, None]).sum(-1)
+    torch.testing.assert_close(pairs, expected, atol=1e-3, rtol=1e-5)
+    # Sampling's own log-likelihoods are the same transitions.
+    torch.testing.assert_close((out.log_probs[rows, candidate, position] * agents[:, None]).sum(-1), expected,
+                               atol=1e-3, rtol=1e-5)
+    # Gradients flow to the weights through the pairs alone.
+    pairs.sum().backward()
+    assert planner.model.denoiser.out.weight.grad.abs().sum() > 0
+
+
+def test_fast_attention_gives_the_plans_of_the_reference_attention(context) -> None:
+    # The reference: keys and values materialised per (query, neighbour) and attention as a broadcast
+    # multiply-sum, written from the definition; the model's matmul forms must plan the same.
+    def reference(attn, x, kv, mask):
+        q = attn.to_q(x).unflatten(-1, (attn.heads, -1))  # (..., Q, H, Dh)
+        k, v = kv.unflatten(-1, (2, attn.heads, -1)).unbind(-3)  # (..., Q, K, H, Dh)
+        logits = (q[..., None, :, :] * k).sum(-1) / math.sqrt(q.shape[-1])  # (..., Q, K, H)
+        logits = logits.masked_fill(~mask[..., None], torch.finfo(logits.dtype).min)
+        w = logits.softmax(dim=-2) * mask[..., None]
+        return attn.out((w[..., None] * v).sum(-3).flatten(-2))
+
+    planner = perturbed()
+    model = planner.model
+    fast = planner.plan(context, num_candidates=2, generator=torch.Generator().manual_seed(7), return_chain=True)
+    layers = model.encoder.layers
+    originals = {}
+    try:
+        for layer in layers:
+            a = layer.attn
+            originals[a] = (a.gathered, a.self_attend, a.cached)
+            a.gathered = lambda h, index, rel, mask, a=a: reference(a, h, gather(a.to_kv(h), index) + a.to_rel(rel),
+                                                                   mask)
+        for block in model.denoiser.blocks:
+            a = block.attn
+            originals[a] = (a.gathered, a.self_attend, a.cached)
+            a.relative_cache = lambda rel, a=a: (a.to_rel(rel)[:, None],)
+            a.scene_cache = lambda tokens, rel, a=a: ((a.to_kv(tokens) + a.to_rel(rel))[:, None],)
+            a.self_attend = lambda h, rel_kv, mask, a=a: reference(a, h, a.to_kv(h)[..., None, :, :] + rel_kv[0], mask)
+            a.cached = lambda h, kv, mask, a=a: reference(a, h, kv[0], mask)
+        slow = planner.plan(context, num_candidates=2, generator=torch.Generator().manual_seed(7), return_chain=True)
+    finally:
+        for a in originals:
+            for name in ("gathered", "self_attend", "cached", "relative_cache", "scene_cache"):
+                a.__dict__.pop(name, None)
+    assert (fast.states - slow.states).abs().max() < 1e-4
+    assert (fast.log_probs - slow.log_probs).abs().max() < 1e-3

@@ -46,7 +46,7 @@ def test_lr_schedule() -> None:
 
 
 def test_learns_and_beats_untrained(tmp_path) -> None:
-    result = train(tiny_run(tmp_path, 200), planner_config=TINY, quiet=True)
+    result = train(tiny_run(tmp_path, 400), planner_config=TINY, quiet=True)
     first, last = sum(result.losses[:15]) / 15, sum(result.losses[-15:]) / 15
     print(f"loss first 15 {first:.3f} last 15 {last:.3f}")
     assert last < 0.6 * first

@@ -106,3 +106,18 @@ class Diffusion:
         mean, std = self.posterior(denoise(src, step), src, step)
         log_p = self.gaussian_log_prob(chain[:, :, 1:].flatten(1, 2), mean, std.clamp_min(logprob_sigma_min))
         return log_p.unflatten(1, (g, k))  # (B, G, K, A)
+
+    def transition_log_prob(self, denoise: DenoiseFn, chain: torch.Tensor, candidate: torch.Tensor,
+                            position: torch.Tensor, logprob_sigma_min: float = 0.1) -> torch.Tensor:
+        """Log-likelihood (B, P, A) of P chosen transitions per scene of chain (B, G, K+1, A, T, 2): pair p is
+        chain[b, candidate[b, p], position[b, p]] -> chain[b, candidate[b, p], position[b, p] + 1], at step
+        k = K - position (candidate, position (B, P) long). Only these P go through the network (with
+        gradients): a mini-batch of (denoising step, candidate) pairs for a post-training update."""
+        if chain.shape[2] - 1 != self.steps:
+            raise ValueError(f"chain has {chain.shape[2] - 1} transitions, the schedule {self.steps}")
+        rows = torch.arange(chain.shape[0], device=chain.device)[:, None]  # (B, 1)
+        src = chain[rows, candidate, position]  # (B, P, A, T, 2)
+        dst = chain[rows, candidate, position + 1]  # (B, P, A, T, 2)
+        step = self.steps - position  # (B, P)
+        mean, std = self.posterior(denoise(src, step), src, step)
+        return self.gaussian_log_prob(dst, mean, std.clamp_min(logprob_sigma_min))  # (B, P, A)

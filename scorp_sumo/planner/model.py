@@ -50,8 +50,8 @@ def relative_pose(query: torch.Tensor, key: torch.Tensor) -> torch.Tensor:
 def gather(x: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
     """Rows ``index`` (B, Q, K) of x (B, N, ...) -> (B, Q, K, ...)."""
     b, q, k = index.shape
-    flat = index.reshape(b, q * k, *([1] * (x.dim() - 2))).expand(b, q * k, *x.shape[2:])
-    return x.gather(1, flat).reshape(b, q, k, *x.shape[2:])
+    rows = (index + torch.arange(b, device=index.device)[:, None, None] * x.shape[1]).flatten()  # (B*Q*K,)
+    return x.flatten(0, 1).index_select(0, rows).reshape(b, q, k, *x.shape[2:])
 
 
 def nearest(query_pos: torch.Tensor, key_pos: torch.Tensor, key_valid: torch.Tensor,
@@ -72,9 +72,16 @@ def step_embedding(step: torch.Tensor, dim: int, max_period: float = 10_000.0) -
 
 
 class RelativeAttention(nn.Module):
-    """Attention of each query over its own set of neighbours, whose keys and values include the
-    neighbour's relative pose embedding. Keys/values are built by the caller (``kv``) so that the
-    parts that do not change between denoising steps can be cached."""
+    """Attention of each query over its own set of neighbours, whose keys and values are a token part
+    plus a linear projection (``to_rel``, no bias) of the neighbour's relative-pose embedding.
+
+    Three forms, all batched matmuls (no (…, Q, K, H, Dh) broadcast products):
+    `gathered` (encoder: every query its own K tokens), `self_attend` (denoiser agents: all A agents,
+    the relative part cached per plan) and `cached` (denoiser cross-attention: keys and values fixed
+    for the whole plan). The relative part is never projected per (query, neighbour): by linearity
+    q·(W r) = (Wᵀq)·r and Σ a (W r) = W (Σ a r), so the query is projected instead and the weighted
+    sum of the embeddings is projected once.
+    """
 
     def __init__(self, dim: int, heads: int) -> None:
         super().__init__()
@@ -84,15 +91,68 @@ class RelativeAttention(nn.Module):
         self.to_rel = nn.Linear(dim, 2 * dim, bias=False)
         self.out = nn.Linear(dim, dim)
 
-    def forward(self, x: torch.Tensor, kv: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        """x (..., Q, D), kv (..., Q, K, 2D), mask (..., Q, K) -> (..., Q, D); broadcasts leading dims."""
+    def _queries(self, x: torch.Tensor) -> torch.Tensor:
         q = self.to_q(x).unflatten(-1, (self.heads, -1))  # (..., Q, H, Dh)
-        k, v = kv.unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (..., Q, K, H, Dh) each
-        logits = (q[..., None, :, :] * k).sum(-1) / math.sqrt(q.shape[-1])  # (..., Q, K, H)
-        logits = logits.masked_fill(~mask[..., None], torch.finfo(logits.dtype).min)
-        # Rows without any valid neighbour get zero output instead of a uniform average of padding.
-        attn = logits.softmax(dim=-2) * mask[..., None]  # (..., Q, K, H)
-        return self.out((attn[..., None] * v).sum(-3).flatten(-2))  # (..., Q, D)
+        return q / math.sqrt(q.shape[-1])
+
+    @staticmethod
+    def _weights(logits: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """Softmax over the last dim; rows without any valid neighbour get zero weights, not an average of padding."""
+        logits = logits.masked_fill(~mask, torch.finfo(logits.dtype).min)
+        return logits.softmax(dim=-1) * mask
+
+    def gathered(self, h: torch.Tensor, index: torch.Tensor, rel: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """h (B, N, D) tokens, index (B, N, K) each query's neighbours, rel (B, N, K, D), mask (B, N, K)
+        -> (B, N, D). Token logits come from one (N, N) matmul per head, picked at the neighbours; the
+        weights are scattered back into an (N, N) matrix for the values (cheaper than gathering
+        (N, K, 2D) keys and values when K is a good part of N)."""
+        b, n = index.shape[:2]
+        q = self._queries(h).transpose(1, 2)  # (B, H, N, Dh)
+        keys, values = self.to_kv(h).unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, N, H, Dh)
+        w_k, w_v = self.to_rel.weight.unflatten(0, (2, self.heads, -1)).unbind(0)  # (H, Dh, D) each
+        picked = index[:, None].expand(-1, self.heads, -1, -1)  # (B, H, N, K)
+        logits = (q @ keys.permute(0, 2, 3, 1)).gather(-1, picked)  # (B, H, N, K)
+        q_rel = torch.einsum("bhne,hed->bnhd", q, w_k)  # (B, N, H, D)
+        logits = logits + (q_rel @ rel.transpose(-1, -2)).transpose(1, 2)  # (B, H, N, K)
+        attn = self._weights(logits, mask[:, None])  # (B, H, N, K)
+        dense = attn.new_zeros(b, self.heads, n, n).scatter_add_(-1, picked, attn)  # (B, H, N, N)
+        out = dense @ values.transpose(1, 2)  # (B, H, N, Dh)
+        out = out.transpose(1, 2) + torch.einsum("bnhd,hed->bnhe", attn.transpose(1, 2) @ rel, w_v)  # (B, N, H, Dh)
+        return self.out(out.flatten(-2))  # (B, N, D)
+
+    def relative_cache(self, rel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Relative keys and values of ``self_attend`` from agent-pair embeddings rel (B, A, A, D), laid out
+        for its matmuls once per plan: (B, A, H, Dh, A) and (B, A, H, A, Dh)."""
+        k, v = self.to_rel(rel).unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, A, A, H, Dh)
+        return k.permute(0, 1, 3, 4, 2).contiguous(), v.permute(0, 1, 3, 2, 4).contiguous()
+
+    def scene_cache(self, tokens: torch.Tensor, rel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Keys and values of ``cached`` from each agent's K scene tokens (B, A, K, D) and their relative
+        embeddings (B, A, K, D), laid out once per plan: (B, A, H, Dh, K) and (B, A, H, K, Dh)."""
+        kv = self.to_kv(tokens) + self.to_rel(rel)  # (B, A, K, 2D)
+        k, v = kv.unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, A, K, H, Dh)
+        return k.permute(0, 1, 3, 4, 2).contiguous(), v.permute(0, 1, 3, 2, 4).contiguous()
+
+    def self_attend(self, h: torch.Tensor, rel_kv: tuple[torch.Tensor, torch.Tensor],
+                    mask: torch.Tensor) -> torch.Tensor:
+        """h (B, G, A, D) agent tokens, rel_kv from `relative_cache`, mask (B, 1, A, A) [query, key] -> (B, G, A, D)."""
+        k_rel, v_rel = rel_kv  # (B, A, H, Dh, A), (B, A, H, A, Dh)
+        q = self._queries(h).transpose(2, 3)  # (B, G, H, A, Dh)
+        k, v = self.to_kv(h).unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, G, A, H, Dh)
+        logits = q @ k.permute(0, 1, 3, 4, 2)  # (B, G, H, A, A)
+        logits = logits + (q.permute(0, 3, 2, 1, 4) @ k_rel).permute(0, 3, 2, 1, 4)  # (B, G, H, A, A)
+        attn = self._weights(logits, mask[:, :, None])  # (B, G, H, A, A)
+        out = attn @ v.transpose(2, 3)  # (B, G, H, A, Dh)
+        out = out + (attn.permute(0, 3, 2, 1, 4) @ v_rel).permute(0, 3, 2, 1, 4)  # (B, G, H, A, Dh)
+        return self.out(out.transpose(2, 3).flatten(-2))  # (B, G, A, D)
+
+    def cached(self, h: torch.Tensor, kv: tuple[torch.Tensor, torch.Tensor], mask: torch.Tensor) -> torch.Tensor:
+        """h (B, G, A, D), kv from `scene_cache`, mask (B, 1, A, K) -> (B, G, A, D)."""
+        k, v = kv  # (B, A, H, Dh, K), (B, A, H, K, Dh)
+        q = self._queries(h).permute(0, 2, 3, 1, 4)  # (B, A, H, G, Dh)
+        attn = self._weights(q @ k, mask[:, 0, :, None, None, :])  # (B, A, H, G, K)
+        out = attn @ v  # (B, A, H, G, Dh)
+        return self.out(out.permute(0, 3, 1, 2, 4).flatten(-2))  # (B, G, A, D)
 
 
 class EncoderLayer(nn.Module):
@@ -105,9 +165,7 @@ class EncoderLayer(nn.Module):
         self.mlp = mlp(dim, 4 * dim, dim)
 
     def forward(self, x: torch.Tensor, index: torch.Tensor, rel: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        h = self.norm1(x)  # (B, N, D)
-        kv = gather(self.attn.to_kv(h), index) + self.attn.to_rel(rel)  # (B, N, K, 2D)
-        x = x + self.attn(h, kv, mask)  # (B, N, D)
+        x = x + self.attn.gathered(self.norm1(x), index, rel, mask)  # (B, N, D)
         return x + self.mlp(self.norm2(x))  # (B, N, D)
 
 
@@ -191,22 +249,38 @@ class DenoiserBlock(nn.Module):
         self.mlp = mlp(dim, 4 * dim, dim)
         self.modulation = nn.Sequential(nn.SiLU(), nn.Linear(dim, 6 * dim)) if adaln else None
 
-    def forward(self, x: torch.Tensor, cond: torch.Tensor, mask: torch.Tensor, rel_kv: torch.Tensor | None,
-                scene_kv: torch.Tensor | None) -> torch.Tensor:
-        """x, cond (B, G, A, D); self-attention when scene_kv is None (rel_kv (B, 1, A, A, 2D)),
-        else cross-attention with the cached scene_kv (B, 1, A, K, 2D)."""
+    def forward(self, x: torch.Tensor, cond: Conditioning, mask: torch.Tensor,
+                rel_kv: tuple[torch.Tensor, torch.Tensor] | None,
+                scene_kv: tuple[torch.Tensor, torch.Tensor] | None) -> torch.Tensor:
+        """x (B, G, A, D); self-attention when scene_kv is None (rel_kv from `RelativeAttention.relative_cache`),
+        else cross-attention to the cached scene (`RelativeAttention.scene_cache`)."""
         if self.modulation is not None:
-            shift1, scale1, gate1, shift2, scale2, gate2 = self.modulation(cond).chunk(6, dim=-1)  # (B, G, A, D)
+            mod = cond.apply(self.modulation)  # (B, G or 1, A, 6D)
+            shift1, scale1, gate1, shift2, scale2, gate2 = mod.chunk(6, dim=-1)
             h = modulate(self.norm1(x), shift1, scale1)  # (B, G, A, D)
         else:
             h = self.norm1(x)
-        kv = scene_kv if scene_kv is not None else self.attn.to_kv(h)[..., None, :, :] + rel_kv  # (B, G, A, K, 2D)
-        a = self.attn(h, kv, mask)  # (B, G, A, D)
+        a = self.attn.self_attend(h, rel_kv, mask) if scene_kv is None else self.attn.cached(h, scene_kv, mask)
         if self.modulation is None:
             x = x + a
             return x + self.mlp(self.norm2(x))  # (B, G, A, D)
         x = x + gate1 * a
         return x + gate2 * self.mlp(modulate(self.norm2(x), shift2, scale2))  # (B, G, A, D)
+
+
+@dataclass
+class Conditioning:
+    """AdaLN conditioning per distinct diffusion step: it depends on (step, agent) only, so modulation layers
+    run once per step present, not once per candidate, and are gathered (or broadcast) to the candidates."""
+
+    by_step: torch.Tensor  # (B, U, A, D) for the U distinct steps
+    which: torch.Tensor | None  # (B, G) index into U per candidate; None when U = 1 (broadcast over G)
+
+    def apply(self, layer: nn.Module) -> torch.Tensor:
+        out = layer(self.by_step)  # (B, U, A, E)
+        if self.which is None:
+            return out  # (B, 1, A, E)
+        return out[torch.arange(out.shape[0], device=out.device)[:, None], self.which]  # (B, G, A, E)
 
 
 @dataclass
@@ -219,8 +293,8 @@ class SceneEncoding:
     road: torch.Tensor  # (B, 1, A, D) MLP-Mixer road feature
     self_mask: torch.Tensor  # (B, 1, A, A)
     cross_mask: torch.Tensor  # (B, 1, A, K)
-    rel_kv: list[torch.Tensor | None]  # per block: (B, 1, A, A, 2D) relative-pose keys/values (self blocks)
-    scene_kv: list[torch.Tensor | None]  # per block: (B, 1, A, K, 2D) cached keys/values (cross blocks)
+    rel_kv: list[tuple[torch.Tensor, torch.Tensor] | None]  # per self block: RelativeAttention.relative_cache
+    scene_kv: list[tuple[torch.Tensor, torch.Tensor] | None]  # per cross block: RelativeAttention.scene_cache
 
 
 class Denoiser(nn.Module):
@@ -258,11 +332,11 @@ class Denoiser(nn.Module):
         scene_kv: list[torch.Tensor | None] = []
         for i, block in enumerate(self.blocks):
             if i % 2 == 0:  # agent self-attention
-                rel_kv.append(block.attn.to_rel(self_rel)[:, None])  # (B, 1, A, A, 2D)
+                rel_kv.append(block.attn.relative_cache(self_rel))
                 scene_kv.append(None)
             else:  # cross-attention to the scene: keys/values are fixed for the whole plan
                 rel_kv.append(None)
-                scene_kv.append((block.attn.to_kv(near_tokens) + block.attn.to_rel(cross_rel))[:, None])
+                scene_kv.append(block.attn.scene_cache(near_tokens, cross_rel))
         return SceneEncoding(
             agent_tokens=tokens[:, None, :a], agent_speed=ctx.agent_speed[:, None], road=road[:, None],
             self_mask=self_mask[:, None], cross_mask=cross_mask[:, None], rel_kv=rel_kv, scene_kv=scene_kv)
@@ -275,19 +349,20 @@ class Denoiser(nn.Module):
         states = rollout(start, normalizer.denormalize(noisy), self.cfg.dt)  # (B, G, A, T, 4) own frame
         feats = torch.cat([states[..., :2] / POS_SCALE, torch.cos(states[..., 2:3]), torch.sin(states[..., 2:3]),
                            states[..., 3:] / SPEED_SCALE, noisy], dim=-1)  # (B, G, A, T, 7)
-        t_emb = self.step_mlp(step_embedding(step, self.cfg.dim))[..., None, :]  # (B, G, 1, D)
+        steps, which = torch.unique(step, return_inverse=True)  # (U,), (B, G)
+        t_emb = self.step_mlp(step_embedding(steps, self.cfg.dim))  # (U, D)
         x = self.traj_in(feats.flatten(-2)) + self.agent_in(enc.agent_tokens)  # (B, G, A, D)
         if self.cfg.adaln:
-            cond = t_emb + enc.road  # (B, G, A, D)
+            cond = Conditioning(t_emb[:, None] + enc.road, None if len(steps) == 1 else which)  # (B, U, A, D)
         else:  # ablation: the step enters the tokens; the road only through cross-attention
-            x = x + t_emb
-            cond = t_emb  # unused by un-modulated blocks
+            x = x + t_emb[which][..., None, :]  # (B, G, A, D)
+            cond = Conditioning(t_emb[None, :, None], None)  # unused by un-modulated blocks
         for block, rel_kv, scene_kv in zip(self.blocks, enc.rel_kv, enc.scene_kv, strict=True):
             mask = enc.self_mask if scene_kv is None else enc.cross_mask
             x = block(x, cond, mask, rel_kv, scene_kv)  # (B, G, A, D)
         h = self.final_norm(x)
         if self.final_modulation is not None:
-            shift, scale = self.final_modulation(cond).chunk(2, dim=-1)
+            shift, scale = cond.apply(self.final_modulation).chunk(2, dim=-1)
             h = modulate(h, shift, scale)  # (B, G, A, D)
         return self.out(h).unflatten(-1, (-1, 2))  # (B, G, A, T, 2)
 

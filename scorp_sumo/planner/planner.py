@@ -80,3 +80,15 @@ class Planner(nn.Module):
         """Log-likelihood (B, G, K, A) of chains (B, G, K+1, A, T_p, 2) under the current weights, with grad."""
         enc = self.model.encode(context)
         return self.diffusion.chain_log_prob(self._denoise(enc), chain, self.config.logprob_sigma_min)
+
+    def transition_log_prob(self, context: SceneContext, chain: torch.Tensor, candidate: torch.Tensor,
+                            position: torch.Tensor, agents: torch.Tensor,
+                            encoding: SceneEncoding | None = None) -> torch.Tensor:
+        """Log-likelihood (B, P) of P sampled (candidate, chain position) transitions per scene under the
+        current weights, with grad, summed over the agents in ``agents`` (B, A) bool (the controlled, valid
+        ones: the policy's actions). chain (B, G, K+1, A, T_p, 2); candidate, position (B, P) long.
+        ``encoding``: the scene encoded by these weights already (`model.encode`), to share it between calls."""
+        enc = self.model.encode(context) if encoding is None else encoding
+        log_p = self.diffusion.transition_log_prob(self._denoise(enc), chain, candidate, position,
+                                                   self.config.logprob_sigma_min)  # (B, P, A)
+        return (log_p * agents[:, None].to(log_p.dtype)).sum(-1)  # (B, P)
