@@ -75,6 +75,22 @@ class SceneContext:
         return SceneContext(**{f.name: None if getattr(self, f.name) is None else getattr(self, f.name)[rows]
                                for f in fields(self)})
 
+    def trimmed(self) -> SceneContext:
+        """The same scenes without the padding slots after the last valid agent, polyline and light of the
+        batch (at least one slot each): the planner's outputs for valid slots do not depend on padding."""
+        def last(valid: torch.Tensor) -> int:  # (B, N) -> slots up to the last valid one
+            used = valid.any(0).nonzero()
+            return int(used[-1]) + 1 if used.numel() else 1
+
+        a, m, t = last(self.agent_valid), last(self.map_valid.any(-1)), last(self.tl_valid)
+        cut = {"agent": a, "target": a, "map": m, "tl": t}
+        return SceneContext(**{f.name: self._cut(f.name, cut) for f in fields(self)})
+
+    def _cut(self, name: str, cut: dict[str, int]) -> torch.Tensor | None:
+        value = getattr(self, name)
+        prefix = name.split("_", 1)[0]
+        return value if value is None or prefix not in cut else value[:, : cut[prefix]]
+
     @staticmethod
     def cat(contexts: list[SceneContext]) -> SceneContext:
         """Concatenate along the batch (same A, M, W, T, H)."""

@@ -25,6 +25,7 @@ import torch
 from torch.utils.flop_counter import FlopCounterMode
 
 from scorp_sumo.planner import Planner, get_preset
+from scorp_sumo.scene import SceneContext
 from scorp_sumo.train.pretrain import fit_normalizer, pretrain_loss
 from scorp_sumo.train.synthetic import SyntheticSceneDataset
 
@@ -53,12 +54,22 @@ def flops(fn) -> int:
     return counter.get_total_flops()
 
 
+def full_scene(cfg) -> SceneContext:
+    """The first synthetic scene whose N_a agent slots are all valid: the planner skips padding, so the
+    figures at "A = N_a" need a scene without any."""
+    for seed in range(10_000):
+        ctx = SyntheticSceneDataset(cfg, 1, 1, seed=seed)[0]
+        if bool(ctx.agent_valid.all()):
+            return ctx
+    raise RuntimeError(f"no synthetic scene with {cfg.num_agents} valid agents")
+
+
 def likelihood_memory(candidates: int, pairs: int, mode: str) -> float:
     """Resident-set growth (MB) of one log-likelihood + backward of the paper preset: ``mode`` "pairs" (a
     mini-batch of sampled pairs) or "full" (all G x K transitions). Run in a fresh process (see main)."""
     cfg = get_preset("paper")
     planner = Planner(cfg)
-    ctx = SyntheticSceneDataset(cfg, 1, 1)[0]
+    ctx = full_scene(cfg)
     out = planner.plan(ctx, candidates, torch.Generator().manual_seed(0), return_chain=True)
     agents = ctx.agent_valid & ctx.agent_controlled
     g = torch.Generator().manual_seed(1)
@@ -110,7 +121,7 @@ def run(args: argparse.Namespace) -> None:
     for name in args.presets:
         cfg = get_preset(name)
         planner = Planner(cfg).eval()
-        ctx = SyntheticSceneDataset(cfg, 1, 1)[0]
+        ctx = full_scene(cfg)
 
         def plan(planner: Planner = planner, ctx=ctx) -> None:
             planner.plan(ctx, args.candidates, torch.Generator().manual_seed(0))

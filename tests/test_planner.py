@@ -224,3 +224,24 @@ def test_fast_attention_gives_the_plans_of_the_reference_attention(context) -> N
                 a.__dict__.pop(name, None)
     assert (fast.states - slow.states).abs().max() < 1e-4
     assert (fast.log_probs - slow.log_probs).abs().max() < 1e-3
+
+
+def test_padding_slots_are_skipped_without_changing_plans() -> None:
+    # A batch whose second scene has fewer agents: trimmed to the last valid slot, plans of valid agents
+    # equal those of the untrimmed network, and the padded agent slot after it costs nothing.
+    planner = perturbed()
+    ctx = SyntheticSceneDataset(TINY, 2, 1, seed=5)[0]
+    ctx.agent_valid[:, -1] = False
+    ctx.map_valid[:, -3:] = False
+    trimmed = ctx.trimmed()
+    assert trimmed.agent_valid.shape[1] == TINY.num_agents - 1
+    assert trimmed.map_valid.shape[1] <= TINY.num_polylines - 3 and trimmed.target_pose.shape[1] == TINY.num_agents - 1
+    out = planner.plan(ctx, num_candidates=2, generator=torch.Generator().manual_seed(3), return_chain=True)
+    with torch.no_grad():
+        enc = planner.model.encode(ctx)
+        _, chain, log_probs = planner.diffusion.sample(
+            lambda noisy, step: planner.model.denoise(enc, noisy, step), out.chain[:, :, 0].shape,
+            torch.Generator().manual_seed(3), "cpu", 0.0, TINY.logprob_sigma_min, True)
+    valid = ctx.agent_valid[:, None, None, :, None, None]
+    assert ((out.chain - chain).abs() * valid).max() < 1e-4
+    assert ((out.log_probs - log_probs).abs() * ctx.agent_valid[:, None, None]).max() < 1e-3

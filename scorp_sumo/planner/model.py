@@ -56,11 +56,14 @@ def gather(x: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
 
 def nearest(query_pos: torch.Tensor, key_pos: torch.Tensor, key_valid: torch.Tensor,
             k: int) -> tuple[torch.Tensor, torch.Tensor]:
-    """The k nearest valid keys of each query: index (B, Q, k) and mask (B, Q, k); k is cut to N."""
-    dist = torch.cdist(query_pos, key_pos)  # (B, Q, N)
+    """The k nearest valid keys of each query, nearest first and equal distances in key order (the road
+    mixer depends on the order, and padding after the keys must not change it): index (B, Q, k) and mask
+    (B, Q, k); k is cut to N."""
+    dist = torch.cdist(query_pos, key_pos, compute_mode="donot_use_mm_for_euclid_dist")  # (B, Q, N) exact
     dist = dist.masked_fill(~key_valid[:, None, :], math.inf)
-    dist, index = dist.topk(min(k, key_pos.shape[1]), dim=-1, largest=False)  # (B, Q, k)
-    return index, torch.isfinite(dist)
+    dist, index = dist.sort(dim=-1, stable=True)  # (B, Q, N)
+    k = min(k, key_pos.shape[1])
+    return index[..., :k], torch.isfinite(dist[..., :k])
 
 
 def step_embedding(step: torch.Tensor, dim: int, max_period: float = 10_000.0) -> torch.Tensor:

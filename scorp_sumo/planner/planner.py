@@ -54,8 +54,16 @@ class Planner(nn.Module):
             raise CheckpointError(f"{path}: weights do not fit the planner ({first})") from None
         return planner.eval()
 
-    def _denoise(self, enc: SceneEncoding):
-        return lambda noisy, step: self.model.denoise(enc, noisy, step)
+    def _denoise(self, enc: SceneEncoding, agents: int):
+        """The denoiser over the ``agents`` slots of the full batch: the network sees only the slots of the
+        trimmed scene encoded in ``enc`` (padding costs nothing); padded slots are predicted as zeros."""
+        kept = enc.agent_tokens.shape[2]
+
+        def denoise(noisy: torch.Tensor, step: torch.Tensor) -> torch.Tensor:
+            clean = self.model.denoise(enc, noisy[:, :, :kept], step)  # (B, G, A_kept, T, 2)
+            return nn.functional.pad(clean, (0, 0, 0, 0, 0, agents - kept))  # (B, G, A, T, 2)
+
+        return denoise
 
     def _shape(self, context: SceneContext, candidates: int) -> tuple[int, ...]:
         b, a = context.agent_valid.shape
@@ -64,12 +72,15 @@ class Planner(nn.Module):
     @torch.no_grad()
     def plan(self, context: SceneContext, num_candidates: int = 1, generator: torch.Generator | None = None,
              return_chain: bool = False, sample_sigma_min: float | None = None) -> PlanOutput:
-        """Sample ``num_candidates`` joint plans per scene; the scene is encoded once for all of them."""
+        """Sample ``num_candidates`` joint plans per scene; the scene is encoded once for all of them. Padding
+        slots are left out of the network (their rows of the outputs carry no plan); the noise is drawn for
+        every slot, so a seed gives the same plans whatever the padding."""
         device = context.agent_pose.device
-        enc = self.model.encode(context)
+        enc = self.model.encode(context.trimmed())
         sigma = self.config.sample_sigma_min if sample_sigma_min is None else sample_sigma_min
         clean, chain, log_probs = self.diffusion.sample(
-            self._denoise(enc), self._shape(context, num_candidates), generator, device, sigma,
+            self._denoise(enc, context.agent_valid.shape[1]), self._shape(context, num_candidates), generator, device,
+            sigma,
             self.config.logprob_sigma_min, return_chain)
         controls = self.normalizer.denormalize(clean)  # (B, G, A, T, 2)
         states = rollout(context.state[:, None].expand(-1, num_candidates, -1, -1), controls, self.config.dt)
@@ -78,8 +89,9 @@ class Planner(nn.Module):
 
     def chain_log_prob(self, context: SceneContext, chain: torch.Tensor) -> torch.Tensor:
         """Log-likelihood (B, G, K, A) of chains (B, G, K+1, A, T_p, 2) under the current weights, with grad."""
-        enc = self.model.encode(context)
-        return self.diffusion.chain_log_prob(self._denoise(enc), chain, self.config.logprob_sigma_min)
+        enc = self.model.encode(context.trimmed())
+        denoise = self._denoise(enc, context.agent_valid.shape[1])
+        return self.diffusion.chain_log_prob(denoise, chain, self.config.logprob_sigma_min)
 
     def transition_log_prob(self, context: SceneContext, chain: torch.Tensor, candidate: torch.Tensor,
                             position: torch.Tensor, agents: torch.Tensor,
@@ -87,8 +99,10 @@ class Planner(nn.Module):
         """Log-likelihood (B, P) of P sampled (candidate, chain position) transitions per scene under the
         current weights, with grad, summed over the agents in ``agents`` (B, A) bool (the controlled, valid
         ones: the policy's actions). chain (B, G, K+1, A, T_p, 2); candidate, position (B, P) long.
-        ``encoding``: the scene encoded by these weights already (`model.encode`), to share it between calls."""
-        enc = self.model.encode(context) if encoding is None else encoding
-        log_p = self.diffusion.transition_log_prob(self._denoise(enc), chain, candidate, position,
+        ``encoding``: the scene encoded by these weights already (``model.encode(context.trimmed())``), to share
+        it between calls."""
+        enc = self.model.encode(context.trimmed()) if encoding is None else encoding
+        log_p = self.diffusion.transition_log_prob(self._denoise(enc, context.agent_valid.shape[1]), chain,
+                                                   candidate, position,
                                                    self.config.logprob_sigma_min)  # (B, P, A)
         return (log_p * agents[:, None].to(log_p.dtype)).sum(-1)  # (B, P)
