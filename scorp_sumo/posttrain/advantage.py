@@ -1,0 +1,39 @@
+"""Variance-gated group-relative advantages (the paper's VG-GRPO), a pure function over reward arrays.
+
+A group is the G candidates sampled for one scene at one outer step, each scored by R_ENV. With σ the
+group's reward standard deviation (population std, over the G candidates):
+
+- σ ≤ std1: the candidates are indistinguishable; the group is dropped (no gradient from it);
+- std1 < σ ≤ std2: the raw difference from the group mean, r - mean (small spreads are not blown up
+  to unit scale, which would turn reward noise into a full-size signal);
+- σ > std2: the usual GRPO normalisation, (r - mean) / σ.
+
+``gate=None`` is plain GRPO: (r - mean) / (σ + eps) for every group.
+"""
+
+from __future__ import annotations
+
+import torch
+
+GATE = (0.03, 0.06)  # the paper's std1, std2
+
+
+def group_advantages(rewards: torch.Tensor, gate: tuple[float, float] | None = GATE,
+                     eps: float = 1e-8) -> tuple[torch.Tensor, torch.Tensor]:
+    """rewards (..., G) → advantages (..., G) and kept (...) bool (False: the group is dropped, its
+    advantages are zero)."""
+    mean = rewards.mean(-1, keepdim=True)  # (..., 1)
+    std = rewards.std(-1, unbiased=False, keepdim=True)  # (..., 1)
+    centred = rewards - mean  # (..., G)
+    if gate is None:
+        return centred / (std + eps), torch.ones(rewards.shape[:-1], dtype=torch.bool, device=rewards.device)
+    low, high = gate
+    if not 0 <= low <= high:
+        raise ValueError(f"group_advantages: need 0 <= std1 <= std2, got {gate}")
+    normalised = centred / std.clamp_min(eps)
+    advantages = torch.where(std > high, normalised, centred)  # (..., G)
+    kept = std[..., 0] > low  # (...)
+    return torch.where(kept[..., None], advantages, torch.zeros_like(advantages)), kept
+
+
+__all__ = ["GATE", "group_advantages"]

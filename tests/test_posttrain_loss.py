@@ -1,0 +1,73 @@
+"""VG-GRPO advantages and loss against hand computations: the three gate branches, both clip edges,
+the k3 estimator and the step discount."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import torch
+
+from scorp_sumo.planner import Diffusion
+from scorp_sumo.posttrain import clipped_surrogate, group_advantages, k3_kl, vggrpo_loss
+
+
+def test_gate_drops_keeps_raw_and_normalises_by_the_group_std() -> None:
+    rewards = torch.tensor([
+        [1.00, 1.02, 0.98, 1.00],  # population std 0.01414 <= 0.03: dropped
+        [1.00, 1.08, 0.92, 1.00],  # std 0.0566 in (0.03, 0.06]: raw differences from the mean
+        [0.0, 1.0, 0.5, 0.5],  # std 0.3536 > 0.06: (r - mean) / std
+    ])
+    adv, kept = group_advantages(rewards, gate=(0.03, 0.06))
+    assert kept.tolist() == [False, True, True]
+    assert torch.equal(adv[0], torch.zeros(4))
+    torch.testing.assert_close(adv[1], torch.tensor([0.0, 0.08, -0.08, 0.0]), atol=1e-6, rtol=0)
+    std = math.sqrt((0.25 + 0.25 + 0 + 0) / 4)
+    torch.testing.assert_close(adv[2], torch.tensor([-0.5, 0.5, 0.0, 0.0]) / std, atol=1e-5, rtol=0)
+    # --gate none: every group normalised, the near-constant one too.
+    plain, kept = group_advantages(rewards, gate=None)
+    assert kept.all()
+    torch.testing.assert_close(plain[0], (rewards[0] - 1.0) / (rewards[0].std(unbiased=False) + 1e-8))
+    with pytest.raises(ValueError, match="std1 <= std2"):
+        group_advantages(rewards, gate=(0.1, 0.05))
+
+
+def test_clip_edges_are_asymmetric() -> None:
+    logp_old = torch.zeros(4)
+    ratios = torch.tensor([1.5, 1.5, 0.5, 0.5])
+    logp = ratios.log()
+    adv = torch.tensor([1.0, -1.0, 1.0, -1.0])
+    loss = clipped_surrogate(logp, logp_old, adv, clip=(0.15, 0.2))
+    # A > 0: the gain is capped at 1 + 0.2 above; below, the unclipped (smaller) ratio counts.
+    # A < 0: below, the ratio is held at 1 - 0.15; above, the unclipped (larger) penalty counts.
+    torch.testing.assert_close(loss, torch.tensor([-1.2, 1.5, -0.5, 0.85]), atol=1e-6, rtol=0)
+    # Inside the range the gradient is the plain importance-weighted one; clipped samples give none.
+    logp = logp.clone().requires_grad_(True)
+    clipped_surrogate(logp, logp_old, adv).sum().backward()
+    torch.testing.assert_close(logp.grad, torch.tensor([0.0, 1.5, -0.5, 0.0]), atol=1e-6, rtol=0)
+
+
+def test_k3_estimator_is_non_negative_zero_at_equality_and_unbiased() -> None:
+    assert float(k3_kl(torch.tensor(0.3), torch.tensor(0.3))) == 0.0
+    # By hand: log r = -0.5 -> r - log r - 1 = e^-0.5 + 0.5 - 1.
+    assert float(k3_kl(torch.tensor(0.0), torch.tensor(-0.5))) == pytest.approx(math.exp(-0.5) - 0.5, abs=1e-7)
+    x = torch.linspace(-5, 5, 101)
+    assert (k3_kl(x, torch.zeros_like(x)) >= 0).all()
+    # Samples of N(0, 1) scored against N(1, 1): the mean of k3 is KL = 0.5.
+    z = torch.randn(400_000, generator=torch.Generator().manual_seed(0), dtype=torch.float64)
+    logp, logp_ref = -0.5 * z**2, -0.5 * (z - 1) ** 2
+    assert float(k3_kl(logp, logp_ref).mean()) == pytest.approx(0.5, abs=0.02)
+
+
+def test_loss_discounts_noisier_steps_and_adds_beta_kl() -> None:
+    weights = Diffusion(steps=3, denoise_gamma=0.9).step_weights()  # chain order k = 3, 2, 1
+    torch.testing.assert_close(weights, torch.tensor([0.81, 0.9, 1.0]))
+    logp_old = torch.zeros(3)
+    logp = torch.zeros(3)  # ratio 1: surrogate = -A
+    logp_ref = torch.tensor([0.0, -0.5, 0.0])
+    adv = torch.tensor([1.0, 2.0, -1.0])
+    loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, weights, beta=0.1)
+    kl = math.exp(-0.5) - 0.5
+    expected = (0.81 * -1.0 + 0.9 * (-2.0 + 0.1 * kl) + 1.0 * 1.0) / 3
+    assert float(loss) == pytest.approx(expected, abs=1e-6)
+    assert stats["clip_fraction"] == 0.0 and stats["kl"] == pytest.approx(kl / 3, abs=1e-6)
