@@ -52,6 +52,11 @@ class ScorpEnv:
         self._start = 0.0
         self._last: Snapshot | None = None
 
+    @property
+    def snapshot(self) -> Snapshot | None:
+        """The current state (after the last reset or step)."""
+        return self._last
+
     def observe(self, snapshot: Snapshot) -> SceneContext:
         lights = self.sim.roadmap.tl_states(snapshot.tls_states)
         context, _ = build_context(snapshot.agents, self.sim.roadmap, lights, self.config.scene,
@@ -72,8 +77,12 @@ class ScorpEnv:
         controls = np.asarray(action, np.float64)
         if controls.ndim != 3 or controls.shape[0] != len(self.sim.cav_ids) or controls.shape[2] != 2:
             raise ValueError(f"action must be (num CAVs={len(self.sim.cav_ids)}, T, 2) controls, got {controls.shape}")
+        return self.follow(self.sim.plan_from_controls(controls))
+
+    def follow(self, states: np.ndarray) -> tuple[SceneContext, float, bool, bool, dict]:
+        """`step` for planned CAV states (A_cav, T, 4) in SUMO coordinates instead of controls."""
         before = self._last
-        snaps = self.sim.execute(self.sim.plan_from_controls(controls))
+        snaps = self.sim.execute(states)
         after = snaps[-1]
         self._last = after
         reward = chunk_reward([before, *snaps], self.routes, self.road,

@@ -1,0 +1,62 @@
+"""One outer step of the closed-loop rollout: G candidates scored in SUMO, the best executed, and the
+behaviour log-likelihoods that the update's importance ratios start from."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from converters.convert import Configs, ConvertConfig, convert_all
+from scorp_sumo.planner import Planner
+from scorp_sumo.posttrain.rollout import rollout_step
+from scorp_sumo.sim.cosim import SimConfig
+from scorp_sumo.sim.env import EnvConfig, ScorpEnv
+from scorp_sumo.train.data import scene_config
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def bundle(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("rollout-bundles")
+    configs = Configs(convert=ConvertConfig(check_seconds=0))
+    (outcome,) = convert_all([ROOT / "networks/womd/four_way.tfrecord"], out, configs)
+    assert outcome.status == "converted", outcome.message
+    return out / outcome.folder
+
+
+def test_rollout_step_scores_candidates_in_sumo_and_executes_the_best(bundle: Path) -> None:
+    torch.set_num_threads(1)
+    planner = Planner.from_checkpoint(ROOT / "networks/checkpoints/small.pt")
+    cfg = planner.config
+    config = EnvConfig(sim=SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
+                                     branch_workers=1), scene=scene_config(cfg))
+    env = ScorpEnv(bundle, config)
+    try:
+        env.reset(seed=0)
+        start = env.snapshot.time
+        group, (_, reward, terminated, truncated, info) = rollout_step(env, planner, torch.Generator().manual_seed(0),
+                                                                      candidates=4, horizon_steps=40)
+        assert group.rewards.shape == (4,) and group.best == int(np.argmax(group.rewards))
+        assert len(set(np.round(group.rewards, 6))) > 1  # the candidates differ, and SUMO tells them apart
+        assert group.plans.shape[:3] == (4, len(env.sim.cav_ids), 40)
+        # The best candidate's first T_a steps were executed: the CAVs are where it planned them.
+        assert env.snapshot.time == pytest.approx(start + cfg.exec_steps * cfg.dt)
+        cav = np.stack([[s.agents.x[:s.num_cavs], s.agents.y[:s.num_cavs]] for s in info["snapshots"]])  # (T_a, 2, A)
+        planned = group.plans[group.best, :, : cfg.exec_steps, :2].transpose(1, 2, 0)  # (T_a, 2, A)
+        assert np.abs(cav - planned).max() < 0.05
+        assert np.isfinite(reward) and not terminated and not truncated
+        # Before any update θ = θ_old: recomputed likelihoods of sampled pairs equal the behaviour ones (ratio 1).
+        g = torch.Generator().manual_seed(1)
+        candidate = torch.randint(0, 4, (1, 8), generator=g)
+        position = torch.randint(0, cfg.diffusion_steps, (1, 8), generator=g)
+        with torch.no_grad():
+            again = planner.transition_log_prob(group.context, group.chain, candidate, position, group.agents)
+        behaviour = (group.log_probs[0, candidate[0], position[0]] * group.agents).sum(-1)[None]
+        torch.testing.assert_close(again, behaviour, atol=1e-3, rtol=1e-5)
+        assert bool(group.agents.any())
+    finally:
+        env.close()
