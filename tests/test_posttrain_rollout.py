@@ -60,3 +60,42 @@ def test_rollout_step_scores_candidates_in_sumo_and_executes_the_best(bundle: Pa
         assert bool(group.agents.any())
     finally:
         env.close()
+
+
+def test_one_update_moves_the_policy_toward_the_better_candidate(bundle: Path) -> None:
+    import copy
+
+    from scorp_sumo.posttrain.update import update_epoch
+
+    torch.set_num_threads(1)
+    planner = Planner.from_checkpoint(ROOT / "networks/checkpoints/small.pt")
+    reference = copy.deepcopy(planner).eval()
+    cfg = planner.config
+    config = EnvConfig(sim=SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
+                                     branch_workers=1), scene=scene_config(cfg))
+    env = ScorpEnv(bundle, config)
+    try:
+        env.reset(seed=0)
+        group, _ = rollout_step(env, planner, torch.Generator().manual_seed(0), candidates=4, horizon_steps=40)
+    finally:
+        env.close()
+    best, worst = int(np.argmax(group.rewards)), int(np.argmin(group.rewards))
+    k = cfg.diffusion_steps
+
+    def chain_logp(p: Planner, c: int) -> float:
+        with torch.no_grad():
+            cand, pos = torch.full((1, k), c), torch.arange(k)[None]
+            return float(p.transition_log_prob(group.context, group.chain, cand, pos, group.agents).sum())
+
+    before = chain_logp(planner, best) - chain_logp(planner, worst)
+    optimizer = torch.optim.AdamW(planner.model.parameters(), lr=1e-4, weight_decay=0.0)
+    log = update_epoch(planner, reference, [group], optimizer, torch.Generator().manual_seed(0), batch_size=16,
+                       gate=None)
+    assert len(log) == (4 * k + 15) // 16 and all(np.isfinite(r["loss"]) and r["kl"] >= 0 for r in log)
+    after = chain_logp(planner, best) - chain_logp(planner, worst)
+    assert after > before  # the better candidate's chain became likelier relative to the worse one
+    # A group whose candidates all scored the same is dropped by the gate: no step, no change.
+    group.rewards = np.full_like(group.rewards, group.rewards.mean())
+    state = {n: p.detach().clone() for n, p in planner.model.named_parameters()}
+    assert update_epoch(planner, reference, [group], optimizer, torch.Generator().manual_seed(0)) == []
+    assert all(torch.equal(p, state[n]) for n, p in planner.model.named_parameters())
