@@ -28,13 +28,19 @@ def bundle(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return out / outcome.folder
 
 
-def test_rollout_step_scores_candidates_in_sumo_and_executes_the_best(bundle: Path) -> None:
+def _planner_and_env(bundle: Path) -> tuple[Planner, ScorpEnv]:
+    """The shipped planner and an environment over ``bundle`` sized for it (one thread, branches one at a time)."""
     torch.set_num_threads(1)
     planner = Planner.from_checkpoint(ROOT / "networks/checkpoints/small.pt")
     cfg = planner.config
     config = EnvConfig(sim=SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
                                      branch_workers=1), scene=scene_config(cfg))
-    env = ScorpEnv(bundle, config)
+    return planner, ScorpEnv(bundle, config)
+
+
+def test_rollout_step_scores_candidates_in_sumo_and_executes_the_best(bundle: Path) -> None:
+    planner, env = _planner_and_env(bundle)
+    cfg = planner.config
     try:
         env.reset(seed=0)
         start = env.snapshot.time
@@ -67,13 +73,9 @@ def test_one_update_moves_the_policy_toward_the_better_candidate(bundle: Path) -
 
     from scorp_sumo.posttrain.update import update_epoch
 
-    torch.set_num_threads(1)
-    planner = Planner.from_checkpoint(ROOT / "networks/checkpoints/small.pt")
+    planner, env = _planner_and_env(bundle)
     reference = copy.deepcopy(planner).eval()
     cfg = planner.config
-    config = EnvConfig(sim=SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
-                                     branch_workers=1), scene=scene_config(cfg))
-    env = ScorpEnv(bundle, config)
     try:
         env.reset(seed=0)
         group, _ = rollout_step(env, planner, torch.Generator().manual_seed(0), candidates=4, horizon_steps=40)
