@@ -123,6 +123,12 @@ def _add_pretrain(sub: argparse._SubParsersAction, text: str) -> None:
     add_pretrain_parser(sub, text)
 
 
+def _add_train(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.posttrain.run import add_train_parser
+
+    add_train_parser(sub, text)
+
+
 def _add_generate(sub: argparse._SubParsersAction, text: str) -> None:
     from scorp_sumo.train.generate import add_generate_parser
 
@@ -135,6 +141,7 @@ SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], No
     "convert": ("convert WOMD scenarios into SUMO scenario bundles", _add_convert),
     "pretrain": ("imitation pre-training of the diffusion planner", _add_pretrain),
     "generate": ("record demonstrations from plain SUMO scenarios as scenario bundles", _add_generate),
+    "train": ("post-train a planner online with VG-GRPO in the SUMO closed loop", _add_train),
 }
 
 

@@ -101,3 +101,28 @@ def test_one_update_moves_the_policy_toward_the_better_candidate(bundle: Path) -
     state = {n: p.detach().clone() for n, p in planner.model.named_parameters()}
     assert update_epoch(planner, reference, [group], optimizer, torch.Generator().manual_seed(0)) == []
     assert all(torch.equal(p, state[n]) for n, p in planner.model.named_parameters())
+
+
+def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path: Path) -> None:
+    from scorp_sumo.cli import main
+
+    torch.set_num_threads(1)
+    common = ["train", "--data", str(bundle), "--iterations", "2", "--episodes", "1", "--episode-seconds", "2",
+              "--candidates", "3", "--horizon-steps", "20", "--batch-size", "16", "--lr", "1e-4", "--gate", "none"]
+    assert main([*common, "--out", str(tmp_path / "straight")]) == 0
+    assert main([*common, "--out", str(tmp_path / "cut"), "--iterations", "1"]) == 0
+    assert main([*common, "--out", str(tmp_path / "cut"), "--resume"]) == 0
+    a = torch.load(tmp_path / "straight" / "last.pt", weights_only=True)
+    b = torch.load(tmp_path / "cut" / "last.pt", weights_only=True)
+    assert a["iteration"] == b["iteration"] == 2
+    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
+    assert any(not torch.equal(a["model"][k], a["reference"][k]) for k in a["model"])  # it did train
+    assert all(torch.equal(a["reference"][k], b["reference"][k]) for k in a["reference"])
+    rows = [(tmp_path / run / "log.csv").read_text().splitlines() for run in ("straight", "cut")]
+    header = rows[0][0].split(",")
+    assert header[:4] == ["iteration", "env_steps", "reward_mean", "reward_std"] and len(rows[0]) == len(rows[1]) == 3
+    drop_seconds = [[",".join(line.split(",")[:-1]) for line in r[1:]] for r in rows]
+    assert drop_seconds[0] == drop_seconds[1]  # the same log but for the timings
+    with pytest.raises(SystemExit, match="STD1 <= STD2"):  # a one-line error before anything runs
+        main([*common, "--out", str(tmp_path / "bad"), "--gate", "0.1,0.01"])
+    assert not (tmp_path / "bad").exists()
