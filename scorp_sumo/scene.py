@@ -17,6 +17,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 import torch
 
+from scorp_sumo.dynamics import from_frame
 from scorp_sumo.scene_arrays import AgentArrays
 
 
@@ -216,3 +217,19 @@ def build_context(agents: AgentArrays, roadmap, tl_states: np.ndarray, config: S
         map_type=t(map_type), map_valid=t(map_valid), tl_pose=t(tl_pose), tl_state=t(tl_state),
         tl_valid=t(tl_valid), **targets)
     return context, idx
+
+
+def cav_plans(states: torch.Tensor, frame: torch.Tensor, chosen: np.ndarray, current: np.ndarray,
+                        steps: int) -> np.ndarray:
+    """Planned states (G, A_ctx, T, 4) of a scene built by `build_context` → the CAVs' first ``steps`` states
+    (G, A_cav, steps, 4) in SUMO coordinates, as `CoSim.execute` and `CoSim.branch` take them. Row a of the
+    scene is snapshot agent chosen[a]; the CAVs are the first A_cav = len(current) snapshot agents, and a CAV
+    the scene left out holds its current state ``current`` (A_cav, 4) (x, y, heading, speed)."""
+    g = states.shape[0]
+    out = np.repeat(current[None, :, None], steps, axis=2).repeat(g, axis=0)  # (G, A_cav, steps, 4)
+    world = from_frame(states[:, :, :steps, :3].double(), frame.double())  # (G, A_ctx, steps, 3)
+    for row, idx in enumerate(chosen.tolist()):
+        if idx < len(current):
+            out[:, idx, :, :3] = world[:, row].numpy()
+            out[:, idx, :, 3] = states[:, row, :steps, 3].double().numpy()
+    return out

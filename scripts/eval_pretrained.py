@@ -26,11 +26,10 @@ import torch
 from converters.bundle_format import write_json
 from converters.convert import Configs, convert_all
 from converters.geometry.drivable import drivable_area
-from scorp_sumo.dynamics import from_frame
 from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
 from scorp_sumo.planner import Planner
 from scorp_sumo.planner.baselines import NearestNeighbour, constant_velocity
-from scorp_sumo.scene import build_context
+from scorp_sumo.scene import build_context, cav_plans
 from scorp_sumo.sim.background import BACKGROUNDS
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import stack_snapshots
@@ -98,11 +97,7 @@ def episode(planner: Planner, folder: Path, seed: int, background: str, driver: 
             else:
                 ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
                 out = planner.plan(ctx, generator=generator)
-                states = out.states[0, 0, :, : cfg.exec_steps].double()  # (A_ctx, T_a, 4) scene frame
-                world = from_frame(states[..., :3], ctx.frame[0])
-                for row, idx in enumerate(chosen):
-                    if idx < a:  # a CAV row of the snapshot
-                        plan[idx, :, :3], plan[idx, :, 3] = world[row].numpy(), states[row, :, 3].numpy()
+                plan = cav_plans(out.states[0], ctx.frame[0], chosen, current, cfg.exec_steps)[0]  # (A, T_a, 4)
             steps = min(cfg.exec_steps, config.episode_steps + 1 - len(snaps))
             snaps += sim.execute(plan[:, :steps])
             snap = snaps[-1]

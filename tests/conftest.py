@@ -32,6 +32,17 @@ def real_bundle(tmp_path_factory: pytest.TempPathFactory, real_record: Path) -> 
     return out / outcome.folder
 
 
+@pytest.fixture(scope="session")
+def four_way_bundle(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The bundled four-way record converted once per session without the SUMO check (tests read it only)."""
+    from converters.convert import Configs, ConvertConfig, convert_all
+
+    out = tmp_path_factory.mktemp("four-way-bundle")
+    (outcome,) = convert_all([BUNDLED_WOMD / "four_way.tfrecord"], out, Configs(convert=ConvertConfig(check_seconds=0)))
+    assert outcome.status == "converted", outcome.message
+    return out / outcome.folder
+
+
 @pytest.fixture(scope="module")
 def one_thread():
     """One intra-op torch thread: on a shared 2-core machine, OpenMP spin-waiting makes 2 threads ~10x slower."""

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 import torch
 
-from converters.convert import Configs, ConvertConfig, convert_all
 from scorp_sumo.bundle import load_bundle
 from scorp_sumo.planner import get_preset
 from scorp_sumo.scene import build_context
@@ -35,15 +34,6 @@ def _close(a: torch.Tensor, b: torch.Tensor, atol: float) -> bool:
     """Poses (..., 3) equal to ``atol`` (m, and rad for the heading, compared across ±π)."""
     dh = torch.remainder(a[..., 2] - b[..., 2] + torch.pi, 2 * torch.pi) - torch.pi
     return bool(torch.allclose(a[..., :2], b[..., :2], atol=atol) and dh.abs().max() < atol)
-
-
-@pytest.fixture(scope="module")
-def four_way(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("data-bundles")
-    configs = Configs(convert=ConvertConfig(check_seconds=0))
-    (outcome,) = convert_all([ROOT / "networks/womd/four_way.tfrecord"], out, configs)
-    assert outcome.status == "converted", outcome.message
-    return out / outcome.folder
 
 
 @pytest.fixture(scope="module")
@@ -99,15 +89,15 @@ def _live(folder: Path, dataset: BundleDataset, index: int, atol: float) -> np.n
     return later
 
 
-def test_training_and_closed_loop_see_the_same_scene(four_way: Path) -> None:
-    dataset = BundleDataset([four_way], SMALL)
+def test_training_and_closed_loop_see_the_same_scene(four_way_bundle: Path) -> None:
+    dataset = BundleDataset([four_way_bundle], SMALL)
     assert len(dataset) == 1
     ctx = dataset[0]
     assert ctx.target_pose.shape == (1, SMALL.num_agents, SMALL.plan_steps, 3)
     assert bool(ctx.agent_controlled[0, 0]) and bool(ctx.tl_valid.any())
     # `scorp convert` writes departure positions and vehicle lengths with 2 decimals: SUMO places the
     # converted vehicles to within a few millimetres of the log.
-    later = _live(four_way, dataset, 0, atol=1e-2)
+    later = _live(four_way_bundle, dataset, 0, atol=1e-2)
     # The converted four-way scenario has one vehicle inside the junction at the current step.
     assert later.sum() <= 1
 

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 import torch
 
-from converters.convert import Configs, ConvertConfig, convert_all
 from scorp_sumo.planner import Planner
 from scorp_sumo.posttrain.rollout import rollout_step
 from scorp_sumo.sim.cosim import SimConfig
@@ -17,20 +16,16 @@ from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 from scorp_sumo.train.data import scene_config
 
 ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.usefixtures("one_thread")
 
 
 @pytest.fixture(scope="module")
-def bundle(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("rollout-bundles")
-    configs = Configs(convert=ConvertConfig(check_seconds=0))
-    (outcome,) = convert_all([ROOT / "networks/womd/four_way.tfrecord"], out, configs)
-    assert outcome.status == "converted", outcome.message
-    return out / outcome.folder
+def bundle(four_way_bundle: Path) -> Path:
+    return four_way_bundle
 
 
 def _planner_and_env(bundle: Path) -> tuple[Planner, ScorpEnv]:
-    """The shipped planner and an environment over ``bundle`` sized for it (one thread, branches one at a time)."""
-    torch.set_num_threads(1)
+    """The shipped planner and an environment over ``bundle`` sized for it (branches one at a time)."""
     planner = Planner.from_checkpoint(ROOT / "networks/checkpoints/small.pt")
     cfg = planner.config
     config = EnvConfig(sim=SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
@@ -106,7 +101,6 @@ def test_one_update_moves_the_policy_toward_the_better_candidate(bundle: Path) -
 def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path: Path) -> None:
     from scorp_sumo.cli import main
 
-    torch.set_num_threads(1)
     common = ["train", "--data", str(bundle), "--iterations", "2", "--episodes", "1", "--episode-seconds", "2",
               "--candidates", "3", "--horizon-steps", "20", "--batch-size", "16", "--lr", "1e-4", "--gate", "none"]
     assert main([*common, "--out", str(tmp_path / "straight")]) == 0

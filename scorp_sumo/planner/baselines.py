@@ -94,6 +94,8 @@ class NearestNeighbour:
         if len(self.features) == 0:
             raise ValueError("NearestNeighbour: no training state with a complete future")
         self.mean, self.scale = self.features.mean(0), self.features.std(0) + 1e-6
+        self._table = (self.features - self.mean) / self.scale  # (N, 8) standardised
+        self._table_sq = (self._table**2).sum(-1)  # (N,)
         self.steps = steps
 
     def __len__(self) -> int:
@@ -102,8 +104,7 @@ class NearestNeighbour:
     def predict(self, ctx: SceneContext) -> torch.Tensor:
         """(B, A, T, 2) in the scene frame."""
         q = (state_features(ctx) - self.mean) / self.scale  # (B, A, 8)
-        table = (self.features - self.mean) / self.scale  # (N, 8)
-        d2 = (q**2).sum(-1)[..., None] - 2 * q @ table.T + (table**2).sum(-1)  # (B, A, N)
+        d2 = (q**2).sum(-1)[..., None] - 2 * q @ self._table.T + self._table_sq  # (B, A, N)
         future = torch.from_numpy(self.futures[d2.argmin(-1)])  # (B, A, T, 2)
         pose = torch.cat([future, torch.zeros_like(future[..., :1])], -1)
         return from_frame(pose, ctx.agent_pose.double()[:, :, None])[..., :2].to(ctx.agent_pose.dtype)

@@ -18,6 +18,19 @@ import torch
 GATE = (0.03, 0.06)  # the paper's std1, std2
 
 
+DROPPED, RAW, NORMALISED = 0, 1, 2
+
+
+def gate_branch(std: torch.Tensor, gate: tuple[float, float] | None = GATE) -> torch.Tensor:
+    """Which branch of the gate groups of reward std ``std`` (...) take: DROPPED, RAW or NORMALISED (long, ...)."""
+    if gate is None:
+        return torch.full(std.shape, NORMALISED, dtype=torch.long, device=std.device)
+    low, high = gate
+    if not 0 <= low <= high:
+        raise ValueError(f"group_advantages: need 0 <= std1 <= std2, got {gate}")
+    return torch.where(std <= low, DROPPED, torch.where(std <= high, RAW, NORMALISED))
+
+
 def group_advantages(rewards: torch.Tensor, gate: tuple[float, float] | None = GATE,
                      eps: float = 1e-8) -> tuple[torch.Tensor, torch.Tensor]:
     """rewards (..., G) → advantages (..., G) and kept (...) bool (False: the group is dropped, its
@@ -27,13 +40,10 @@ def group_advantages(rewards: torch.Tensor, gate: tuple[float, float] | None = G
     centred = rewards - mean  # (..., G)
     if gate is None:
         return centred / (std + eps), torch.ones(rewards.shape[:-1], dtype=torch.bool, device=rewards.device)
-    low, high = gate
-    if not 0 <= low <= high:
-        raise ValueError(f"group_advantages: need 0 <= std1 <= std2, got {gate}")
-    normalised = centred / std.clamp_min(eps)
-    advantages = torch.where(std > high, normalised, centred)  # (..., G)
-    kept = std[..., 0] > low  # (...)
+    branch = gate_branch(std[..., 0], gate)  # (...)
+    advantages = torch.where((branch == NORMALISED)[..., None], centred / std.clamp_min(eps), centred)  # (..., G)
+    kept = branch != DROPPED  # (...)
     return torch.where(kept[..., None], advantages, torch.zeros_like(advantages)), kept
 
 
-__all__ = ["GATE", "group_advantages"]
+__all__ = ["DROPPED", "GATE", "NORMALISED", "RAW", "gate_branch", "group_advantages"]

@@ -14,9 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from scorp_sumo.dynamics import from_frame
 from scorp_sumo.planner import Planner
-from scorp_sumo.scene import SceneContext, build_context, select_agents
+from scorp_sumo.scene import SceneContext, cav_plans
 from scorp_sumo.sim.env import ScorpEnv, branch_reward
 
 
@@ -33,21 +32,6 @@ class Group:
     best: int  # the candidate executed (its first T_a steps)
 
 
-def candidates_in_world(states: torch.Tensor, frame: torch.Tensor, chosen: np.ndarray, current: np.ndarray,
-                        steps: int) -> np.ndarray:
-    """Planned states (G, A_ctx, T, 4) in the scene frame → the CAVs' (G, A_cav, steps, 4) in SUMO coordinates.
-    Row a of the scene is snapshot agent chosen[a]; CAVs are the first A_cav = len(current) snapshot agents,
-    and a CAV the scene left out holds its current state (x, y, heading, speed) (A_cav, 4)."""
-    g = states.shape[0]
-    out = np.repeat(current[None, :, None], steps, axis=2).repeat(g, axis=0)  # (G, A_cav, steps, 4)
-    world = from_frame(states[:, :, :steps, :3].double(), frame.double())  # (G, A_ctx, steps, 3)
-    for row, idx in enumerate(chosen.tolist()):
-        if idx < len(current):
-            out[:, idx, :, :3] = world[:, row].numpy()
-            out[:, idx, :, 3] = states[:, row, :steps, 3].double().numpy()
-    return out
-
-
 def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, candidates: int = 10,
                  horizon_steps: int = 40, sample_sigma_min: float = 0.2) -> tuple[Group, tuple]:
     """Sample, score in SUMO, execute the best: returns the group and ``env.follow``'s 5-tuple of the executed
@@ -56,14 +40,11 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     if snap is None:
         raise RuntimeError("rollout_step: reset the environment first")
     cfg = planner.config
-    scene = env.config.scene
-    chosen = select_agents(snap.agents, scene.num_agents)
-    ctx, chosen = build_context(snap.agents, env.sim.roadmap, env.sim.roadmap.tl_states(snap.tls_states), scene,
-                                chosen=chosen)
+    ctx, chosen = env.scene(snap)
     out = planner.plan(ctx, candidates, generator, return_chain=True, sample_sigma_min=sample_sigma_min)
     n = snap.num_cavs
     current = np.stack([snap.agents.x[:n], snap.agents.y[:n], snap.agents.heading[:n], snap.agents.speed[:n]], -1)
-    plans = candidates_in_world(out.states[0], ctx.frame[0], chosen, current, min(horizon_steps, cfg.plan_steps))
+    plans = cav_plans(out.states[0], ctx.frame[0], chosen, current, min(horizon_steps, cfg.plan_steps))
     rewards = branch_reward(env.sim.branch(plans), env.routes, env.road, env.config.reward).total  # (G,)
     best = int(np.argmax(rewards))
     result = env.follow(plans[best, :, : cfg.exec_steps])
@@ -71,4 +52,4 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best), result
 
 
-__all__ = ["Group", "candidates_in_world", "rollout_step"]
+__all__ = ["Group", "rollout_step"]

@@ -30,6 +30,7 @@ import torch
 
 from scorp_sumo.config import add_config_arguments, config_from_args
 from scorp_sumo.planner import CheckpointError, Planner, load_checkpoint, save_checkpoint
+from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
 from scorp_sumo.posttrain.rollout import Group, rollout_step
 from scorp_sumo.posttrain.update import update_epoch
 from scorp_sumo.sim.cosim import SimConfig
@@ -89,11 +90,11 @@ class PostTrainConfig:
 
 def gate_counts(groups: list[Group], gate: tuple[float, float] | None) -> tuple[int, int, int]:
     """(dropped, raw, normalised) groups under the gate."""
-    stds = [float(np.std(g.rewards)) for g in groups]
-    if gate is None:
-        return 0, 0, len(stds)
-    return (sum(s <= gate[0] for s in stds), sum(gate[0] < s <= gate[1] for s in stds),
-            sum(s > gate[1] for s in stds))
+    if not groups:
+        return 0, 0, 0
+    stds = torch.stack([torch.as_tensor(g.rewards, dtype=torch.float32).std(unbiased=False) for g in groups])
+    counts = torch.bincount(gate_branch(stds, gate), minlength=3)
+    return int(counts[DROPPED]), int(counts[RAW]), int(counts[NORMALISED])
 
 
 def _mean(stats: list[dict[str, float]], key: str) -> float:

@@ -49,9 +49,10 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
     weights = policy.diffusion.step_weights()  # (K,) chain order
     log = []
     for start in range(0, len(pairs), batch_size):
-        batch, adv = pairs[start:start + batch_size], advantages[start:start + batch_size]
+        by_group = torch.argsort(pairs[start:start + batch_size, 0], stable=True)  # each group's pairs together
+        batch, adv = pairs[start:start + batch_size][by_group], advantages[start:start + batch_size][by_group]
         logp, logp_old, logp_ref = [], [], []
-        for i in batch[:, 0].unique().tolist():
+        for i in batch[:, 0].unique_consecutive().tolist():
             mine = batch[:, 0] == i
             group = groups[i]
             cand, pos = batch[mine, 1][None], batch[mine, 2][None]  # (1, P_i)
@@ -59,9 +60,8 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
             with torch.no_grad():
                 logp_ref.append(reference.transition_log_prob(group.context, group.chain, cand, pos, group.agents)[0])
             logp_old.append((group.log_probs[0, cand[0], pos[0]] * group.agents).sum(-1))
-        order = torch.cat([torch.nonzero(batch[:, 0] == i)[:, 0] for i in batch[:, 0].unique().tolist()])
-        loss, stats = vggrpo_loss(torch.cat(logp), torch.cat(logp_old), torch.cat(logp_ref), adv[order],
-                                  weights[batch[order, 2]], beta, clip)
+        loss, stats = vggrpo_loss(torch.cat(logp), torch.cat(logp_old), torch.cat(logp_ref), adv,
+                                  weights[batch[:, 2]], beta, clip)
         if not torch.isfinite(loss):
             raise FloatingPointError(f"post-training loss is {float(loss)} at mini-batch {start // batch_size}")
         optimizer.zero_grad(set_to_none=True)

@@ -58,10 +58,13 @@ class ScorpEnv:
         return self._last
 
     def observe(self, snapshot: Snapshot) -> SceneContext:
+        return self.scene(snapshot)[0]
+
+    def scene(self, snapshot: Snapshot) -> tuple[SceneContext, np.ndarray]:
+        """The planner's scene of ``snapshot`` and its chosen agents (row a is snapshot agent chosen[a])."""
         lights = self.sim.roadmap.tl_states(snapshot.tls_states)
-        context, _ = build_context(snapshot.agents, self.sim.roadmap, lights, self.config.scene,
-                                   chosen=select_agents(snapshot.agents, self.config.scene.num_agents))
-        return context
+        return build_context(snapshot.agents, self.sim.roadmap, lights, self.config.scene,
+                             chosen=select_agents(snapshot.agents, self.config.scene.num_agents))
 
     def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[SceneContext, dict]:
         del options  # no reset options yet; accepted for the Gymnasium signature

@@ -68,11 +68,18 @@ def controlled_order(bundle: Bundle, k: int, limit: int) -> np.ndarray:
     """
     t = bundle.tracks
     ok = np.flatnonzero((t.object_type == _VEHICLE) & t.valid[:, k] & in_sumo(bundle, k))
+    return rank_vehicles(ok, t.is_sdc, t.to_predict, t.of_interest, t.x[:, k], t.y[:, k], limit)
+
+
+def rank_vehicles(ok: np.ndarray, is_sdc: np.ndarray, to_predict: np.ndarray, of_interest: np.ndarray,
+                  x: np.ndarray, y: np.ndarray, limit: int) -> np.ndarray:
+    """Up to ``limit`` of the track indices ``ok``: the SDC first, then tracks_to_predict, objects_of_interest,
+    and then the others, each rank by distance to the first. Roles (N,) bool, positions (N,) at the step."""
     if ok.size == 0:
         return ok
-    rank = np.where(t.is_sdc[ok], 0, np.where(t.to_predict[ok], 1, np.where(t.of_interest[ok], 2, 3)))
+    rank = np.where(is_sdc[ok], 0, np.where(to_predict[ok], 1, np.where(of_interest[ok], 2, 3)))
     first = ok[np.argsort(rank, kind="stable")[0]]
-    d = np.hypot(t.x[ok, k] - t.x[first, k], t.y[ok, k] - t.y[first, k])
+    d = np.hypot(x[ok] - x[first], y[ok] - y[first])
     return ok[np.lexsort((d, rank))][:limit]
 
 
@@ -218,4 +225,5 @@ class BatchedBundles(torch.utils.data.Dataset):
 
 
 __all__ = ["BatchedBundles", "BundleDataset", "agents_at", "bundle_folders", "collate", "controlled_order",
-           "controlled_subset", "future_at", "in_sumo", "light_states", "max_controlled", "scene_config", "track_keys"]
+           "controlled_subset", "future_at", "in_sumo", "light_states", "max_controlled", "rank_vehicles",
+           "scene_config", "track_keys"]

@@ -33,7 +33,14 @@ from converters.womd.types import ObjectType, Scenario
 from scorp_sumo.planner.presets import PlannerConfig
 from scorp_sumo.roadmap import RoadMap, womd_tl_states
 from scorp_sumo.scene import SceneContext, build_context
-from scorp_sumo.train.data import agents_at, controlled_subset, future_at, max_controlled, scene_config
+from scorp_sumo.train.data import (
+    agents_at,
+    controlled_subset,
+    future_at,
+    max_controlled,
+    rank_vehicles,
+    scene_config,
+)
 
 T = TypeVar("T")
 
@@ -43,22 +50,14 @@ class NoSamplesError(ConversionError, ValueError):
 
 
 def controlled_candidates(scenario: Scenario, k: int, limit: int) -> np.ndarray:
-    """Up to ``limit`` track indices the planner may control at step k, in row order.
-
-    `controlled_order` without its SUMO condition: the vehicles valid at k, the SDC first, then
-    tracks_to_predict, objects_of_interest, then the others by distance to the first.
-    """
+    """Up to ``limit`` track indices the planner may control at step k, in row order: `controlled_order`
+    without its SUMO condition (the vehicles valid at k, ranked by `rank_vehicles`)."""
     t = scenario.tracks
     ok = np.flatnonzero((t.object_type == ObjectType.VEHICLE) & t.valid[:, k])
-    if ok.size == 0:
-        return ok
     rows = np.arange(t.num_tracks)
     predict = np.isin(rows, [p.track_index for p in scenario.tracks_to_predict])
     interest = np.isin(t.ids, list(scenario.objects_of_interest))
-    rank = np.select([rows == scenario.sdc_track_index, predict, interest], [0, 1, 2], 3)[ok]
-    first = ok[np.argsort(rank, kind="stable")[0]]
-    d = np.hypot(t.x[ok, k] - t.x[first, k], t.y[ok, k] - t.y[first, k])
-    return ok[np.lexsort((d, rank))][:limit]
+    return rank_vehicles(ok, rows == scenario.sdc_track_index, predict, interest, t.x[:, k], t.y[:, k], limit)
 
 
 def _shuffled(items: Iterable[T], size: int, rng: np.random.Generator) -> Iterator[T]:
