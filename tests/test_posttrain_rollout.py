@@ -120,3 +120,6 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     with pytest.raises(SystemExit, match="STD1 <= STD2"):  # a one-line error before anything runs
         main([*common, "--out", str(tmp_path / "bad"), "--gate", "0.1,0.01"])
     assert not (tmp_path / "bad").exists()
+    missing = ["train", "--data", str(tmp_path / "no-such-bundle"), "--out", str(tmp_path / "missing")]
+    assert main(missing) == 1  # a one-line error naming the scenario, and no run folder
+    assert not (tmp_path / "missing").exists()

@@ -33,7 +33,7 @@ from scorp_sumo.planner import CheckpointError, Planner, load_checkpoint, save_c
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
 from scorp_sumo.posttrain.rollout import Group, rollout_step
 from scorp_sumo.posttrain.update import update_epoch
-from scorp_sumo.sim.cosim import SimConfig
+from scorp_sumo.sim.cosim import ScenarioSource, SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 from scorp_sumo.sim.sumo_log import SimulationError
 from scorp_sumo.train.data import scene_config
@@ -119,6 +119,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
     """Run post-training to ``config.iterations``; returns this call's log rows."""
     if not config.data:
         raise ValueError("scorp train: --data names no scenario")
+    sources = [ScenarioSource.open(path) for path in config.data]  # a bad one fails here, before RUN is written
     out = Path(config.out)
     last = out / "last.pt"
     planner = Planner.from_checkpoint(config.init)
@@ -155,8 +156,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             tick = time.perf_counter()
             groups, steps, failed = [], 0, 0
             for e in range(config.episodes):
-                scenario = config.data[(iteration * config.episodes + e) % len(config.data)]
-                env = ScorpEnv(scenario, env_config)
+                env = ScorpEnv(sources[(iteration * config.episodes + e) % len(sources)], env_config)
                 try:
                     seed = config.seed * 100_003 + iteration * 97 + e
                     new, n = run_episode(env, planner, generator, config, seed)
