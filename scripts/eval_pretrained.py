@@ -20,20 +20,17 @@ import argparse
 import json
 from pathlib import Path
 
-import numpy as np
 import torch
 
 from converters.bundle_format import write_json
 from converters.convert import Configs, convert_all
-from converters.geometry.drivable import drivable_area
-from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
+from scorp_sumo.evaluate import DRIVERS, closed_loop_episode
+from scorp_sumo.metrics import aggregate, format_aggregate
 from scorp_sumo.planner import Planner
 from scorp_sumo.planner.baselines import NearestNeighbour, constant_velocity
-from scorp_sumo.scene import build_context, cav_plans
 from scorp_sumo.sim.background import BACKGROUNDS
-from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
-from scorp_sumo.sim.env import stack_snapshots
-from scorp_sumo.train.data import BundleDataset, scene_config
+from scorp_sumo.sim.cosim import SimConfig
+from scorp_sumo.train.data import BundleDataset
 
 ROOT = Path(__file__).resolve().parents[1]
 REAL = ROOT.parent / "shared/womd/motion_data_one_scenario.tfrecord"
@@ -62,50 +59,6 @@ def report(name: str, ade: dict[str, float]) -> str:
     return (f"open loop, {name} ({ade['scenes']} scenes, {ade['points']} agent-steps): ADE planner "
             f"{ade['planner']:.3f} m, constant velocity {ade['cv']:.3f} m, nearest neighbour {ade['nn']:.3f} m; "
             f"planner/cv {ade['planner'] / ade['cv']:.3f}, planner/nn {ade['planner'] / ade['nn']:.3f}")
-
-
-def episode(planner: Planner, folder: Path, seed: int, background: str, driver: str = "planner") -> dict[str, float]:
-    """One closed-loop episode with the CAVs driven by ``driver`` (planner, cv: constant velocity, log: the
-    logged poses, the reference of ADE); the metrics of scorp_sumo.metrics.episode_metrics."""
-    cfg = planner.config
-    config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=8.0,
-                       polyline_points=cfg.num_points, background=background)
-    scene = scene_config(cfg)
-    with CoSim(ScenarioSource.from_bundle(folder), config) as sim:
-        snap = sim.reset()
-        roadmap = sim.roadmap
-        road = OffroadMap.build(drivable_area(sim.net))
-        a = len(sim.cav_ids)
-        ref, ref_valid = sim.reference
-        snaps = [snap]
-        generator = torch.Generator().manual_seed(seed)
-        t = np.arange(1, cfg.exec_steps + 1) * cfg.dt  # (T_a,)
-        while len(snaps) <= config.episode_steps:
-            current = np.stack([snap.agents.x[:a], snap.agents.y[:a], snap.agents.heading[:a],
-                                snap.agents.speed[:a]], -1)  # (A, 4)
-            plan = np.repeat(current[:, None], cfg.exec_steps, 1)  # (A, T_a, 4)
-            k = len(snaps) - 1
-            if driver == "cv":
-                step = current[:, None, 3, None] * t[None, :, None]  # (A, T_a, 1)
-                plan[..., :2] += step * np.stack([np.cos(current[:, 2]), np.sin(current[:, 2])], -1)[:, None]
-            elif driver == "log":
-                span = min(cfg.exec_steps, ref.shape[1] - k)
-                ok = ref_valid[:, k:k + span, None]
-                plan[:, :span, :3] = np.where(ok, ref[:, k:k + span], plan[:, :span, :3])
-                path = np.concatenate([current[:, None, :2], plan[:, :span, :2]], 1)  # (A, span + 1, 2)
-                plan[:, :span, 3] = np.linalg.norm(np.diff(path, axis=1), axis=-1) / cfg.dt  # the logged speed
-            else:
-                ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
-                out = planner.plan(ctx, generator=generator)
-                plan = cav_plans(out.states[0], ctx.frame[0], chosen, current, cfg.exec_steps)[0]  # (A, T_a, 4)
-            steps = min(cfg.exec_steps, config.episode_steps + 1 - len(snaps))
-            snaps += sim.execute(plan[:, :steps])
-            snap = snaps[-1]
-    s = len(snaps)
-    ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
-    ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
-    ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)
-    return episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok).values
 
 
 def main() -> None:
@@ -146,8 +99,8 @@ def main() -> None:
         print(report(name, ade))
     chosen = held[:: max(1, len(held) // args.episodes)][: args.episodes]  # spread over the held-out networks
     results["closed loop"] = {}
-    for driver in ("planner", "cv", "log"):
-        rows = [episode(planner, f, i, args.background, driver) for i, f in enumerate(chosen)]
+    for driver in DRIVERS:
+        rows = [closed_loop_episode(planner, f, i, args.background, driver) for i, f in enumerate(chosen)]
         agg = aggregate(rows)
         results["closed loop"][driver] = {k: list(agg[k]) for k in ("CR", "OR", "AS", "ADE")}
         networks = len({f.name.split("-")[0] for f in chosen})

@@ -316,20 +316,36 @@ def test_reward_orders_candidates_and_respects_weights():
     states[1, 0, :, 0] = np.minimum(states[1, 0, :, 0], 20.0)  # candidate 1: agent 0 stops before the car ahead
     states[1, 0, 20:, 3] = 0.0
     states[2, 1, :, 1] = 4.0 + np.arange(41) * 0.05  # candidate 2: agent 1 drifts off the road (y > 6)
-    cfg = RewardConfig(s_max=1.0)
+    cfg = RewardConfig(s_max=1.0, safe_progress=False)
     r = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, cfg)
     assert r.terms["collision"][0, 0] < 0 and r.terms["collision"][1, 0] == 0  # candidate 0 hits the car ahead
     assert r.total[1] > r.total[0]
     assert r.terms["offroad"][2, 1] < 0 and r.terms["offroad"][0].sum() == 0
     np.testing.assert_allclose(r.terms["efficiency"][0], [40.0, 40.0])  # 1 m per step / s_max 1 m, 40 steps
     np.testing.assert_allclose(r.terms["efficiency"][1, 0], 20.0)  # 20 m of progress
-    expected = (8 * r.terms["collision"] + r.terms["offroad"] + 4 * r.terms["efficiency"]).mean(axis=-1)
+    expected = (8 * r.terms["collision"] + r.terms["offroad"] + 4 * r.terms["efficiency"]).mean(axis=-1) / 40
     np.testing.assert_allclose(r.total, expected)
-    half = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, RewardConfig(s_max=2.0))
+    half = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
+                                RewardConfig(s_max=2.0, safe_progress=False))
     np.testing.assert_allclose(half.terms["efficiency"], r.terms["efficiency"] / 2)  # proportional to distance
-    w = RewardConfig(s_max=1.0, w_collision=0.0, w_efficiency=1.0, w_offroad=3.0)
+    w = RewardConfig(s_max=1.0, w_collision=0.0, w_efficiency=1.0, w_offroad=3.0, safe_progress=False)
     rw = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, w)
-    np.testing.assert_allclose(rw.total, (3 * r.terms["offroad"] + r.terms["efficiency"]).mean(axis=-1))
+    np.testing.assert_allclose(rw.total, (3 * r.terms["offroad"] + r.terms["efficiency"]).mean(axis=-1) / 40)
+
+
+def test_safe_progress_earns_nothing_while_colliding_or_off_the_road():
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs()
+    states[2, 1, :, 1] = 4.0 + np.arange(41) * 0.05  # candidate 2: agent 1 drifts off the road (y > 6)
+    free = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
+                                RewardConfig(s_max=1.0, safe_progress=False))
+    safe = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, RewardConfig(s_max=1.0))
+    hit, off = free.terms["collision"][0, 0], free.terms["offroad"][2, 1]  # -steps colliding / off the road
+    assert hit < 0 and off < 0
+    # Agent 0 hits the car ahead (every candidate): those steps' progress (1 m each, s_max 1) is gone.
+    np.testing.assert_allclose(safe.terms["efficiency"][:, 0], free.terms["efficiency"][:, 0] + hit)
+    np.testing.assert_allclose(safe.terms["efficiency"][2, 1], free.terms["efficiency"][2, 1] + off)
+    np.testing.assert_allclose(safe.terms["efficiency"][:2, 1], free.terms["efficiency"][:2, 1])  # on the road
+    assert (safe.total < free.total).all()
 
 
 def test_fast_mode_equals_branch_states_when_background_is_constant_velocity():

@@ -71,3 +71,45 @@ def test_loss_discounts_noisier_steps_and_adds_beta_kl() -> None:
     expected = (0.81 * -1.0 + 0.9 * (-2.0 + 0.1 * kl) + 1.0 * 1.0) / 3
     assert float(loss) == pytest.approx(expected, abs=1e-6)
     assert stats["clip_fraction"] == 0.0 and stats["kl"] == pytest.approx(kl / 3, abs=1e-6)
+
+
+def test_pairs_of_draws_per_group_without_replacement_and_skips_dropped_groups() -> None:
+    from types import SimpleNamespace
+
+    from scorp_sumo.posttrain.update import pairs_of
+
+    chain = torch.zeros(1, 4, 6, 1, 1, 2)  # G = 4 candidates, K = 5 steps
+    kept = SimpleNamespace(chain=chain, rewards=[0.0, 1.0, 2.0, 3.0])
+    flat = SimpleNamespace(chain=chain, rewards=[1.0, 1.0, 1.0, 1.0])  # σ = 0: dropped
+    pairs, adv = pairs_of([kept, flat, kept], (0.03, 0.06), torch.Generator().manual_seed(0), per_group=7)
+    assert pairs.shape == (14, 3) and set(pairs[:, 0].tolist()) == {0, 2}
+    for i in (0, 2):
+        mine = pairs[pairs[:, 0] == i, 1:]
+        assert len({tuple(p) for p in mine.tolist()}) == 7  # distinct (candidate, step) pairs
+    expected, _ = group_advantages(torch.tensor(kept.rewards))
+    torch.testing.assert_close(adv, expected[pairs[:, 1]])
+    everything, _ = pairs_of([kept], None, torch.Generator().manual_seed(0))
+    assert everything.shape == (20, 3)  # 0: all G × K
+
+
+def test_likelihood_scale_is_per_cav_control_dimension() -> None:
+    from scorp_sumo.posttrain.update import likelihood_scale
+
+    agents = torch.tensor([True, False, True])
+    assert likelihood_scale(agents, 160, "mean") == pytest.approx(1 / 320)
+    assert likelihood_scale(agents, 160) == 1.0  # the default: the joint likelihood
+    assert likelihood_scale(torch.zeros(3, dtype=torch.bool), 160, "mean") == 1.0  # no CAV: no division by zero
+    with pytest.raises(ValueError, match="likelihood must be one of"):
+        likelihood_scale(agents, 160, "max")
+
+
+def test_collapse_alarm_fires_on_spikes_not_on_steady_growth_from_zero() -> None:
+    from scorp_sumo.posttrain.run import PostTrainConfig, collapse_alarms
+
+    config = PostTrainConfig(alarm_factor=5.0, alarm_window=3, alarm_kl_floor=0.01, grad_clip=1.0)
+    history = {"grad_norm": [2.0, 2.2, 1.8, 2.1], "kl": [1e-5, 1e-4, 1e-3, 2e-3]}
+    assert collapse_alarms({"grad_norm": 2.5, "kl": 8e-3}, history, config) == []  # KL 8x its median, under the floor
+    assert collapse_alarms({"grad_norm": 11.0, "kl": 0.05}, history, config) == ["grad_norm", "kl"]
+    assert collapse_alarms({"grad_norm": 10.0, "kl": 1e-3}, history, config) == []  # under 5 x median(2.2, 1.8, 2.1)
+    assert collapse_alarms({"grad_norm": 0.9, "kl": 0.0}, {"grad_norm": [0.01], "kl": [0.0]}, config) == []
+    assert collapse_alarms({"grad_norm": math.nan, "kl": 1.0}, {"grad_norm": [], "kl": []}, config) == []

@@ -3,6 +3,7 @@ behaviour log-likelihoods that the update's importance ratios start from."""
 
 from __future__ import annotations
 
+import csv
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +11,7 @@ import pytest
 import torch
 
 from scorp_sumo.planner import Planner
-from scorp_sumo.posttrain.rollout import rollout_step
+from scorp_sumo.posttrain.rollout import fast_rewards, rollout_step
 from scorp_sumo.sim.cosim import SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 from scorp_sumo.train.data import scene_config
@@ -112,14 +113,54 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
     assert any(not torch.equal(a["model"][k], a["reference"][k]) for k in a["model"])  # it did train
     assert all(torch.equal(a["reference"][k], b["reference"][k]) for k in a["reference"])
-    rows = [(tmp_path / run / "log.csv").read_text().splitlines() for run in ("straight", "cut")]
-    header = rows[0][0].split(",")
-    assert header[:4] == ["iteration", "env_steps", "reward_mean", "reward_std"] and len(rows[0]) == len(rows[1]) == 3
-    drop_seconds = [[",".join(line.split(",")[:-1]) for line in r[1:]] for r in rows]
-    assert drop_seconds[0] == drop_seconds[1]  # the same log but for the timings
+    logs = [list(csv.DictReader((tmp_path / run / "log.csv").open())) for run in ("straight", "cut")]
+    assert list(logs[0][0])[:4] == ["iteration", "env_steps", "reward_mean", "reward_std"]
+    assert len(logs[0]) == len(logs[1]) == 2
+    untimed = [[{k: v for k, v in row.items() if not k.startswith("seconds")} for row in log] for log in logs]
+    assert untimed[0] == untimed[1]  # the same log but for the timings
     with pytest.raises(SystemExit, match="STD1 <= STD2"):  # a one-line error before anything runs
         main([*common, "--out", str(tmp_path / "bad"), "--gate", "0.1,0.01"])
     assert not (tmp_path / "bad").exists()
     missing = ["train", "--data", str(tmp_path / "no-such-bundle"), "--out", str(tmp_path / "missing")]
     assert main(missing) == 1  # a one-line error naming the scenario, and no run folder
     assert not (tmp_path / "missing").exists()
+
+
+def test_fast_reward_mode_scores_without_sumo_and_checks_agreement_when_asked(bundle: Path,
+                                                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    planner, env = _planner_and_env(bundle)
+    try:
+        env.reset(seed=0)
+        snap = env.snapshot
+        branched = []
+        real_branch = env.sim.branch
+        monkeypatch.setattr(env.sim, "branch", lambda plans: branched.append(1) or real_branch(plans))
+        group, _ = rollout_step(env, planner, torch.Generator().manual_seed(0), candidates=4, reward="fast",
+                                check=False)
+        assert branched == [] and group.agree is None  # fast mode without the check never branches SUMO
+        np.testing.assert_allclose(group.rewards, fast_rewards(env, snap, group.plans).total)
+        assert group.best == int(np.argmax(group.rewards)) and set(group.seconds) >= {"sample", "reward"}
+        group, _ = rollout_step(env, planner, torch.Generator().manual_seed(0), candidates=4, reward="fast")
+        assert branched == [1] and isinstance(group.agree, bool)
+        group, _ = rollout_step(env, planner, torch.Generator().manual_seed(0), candidates=4, reward="sumo")
+        assert branched == [1, 1] and isinstance(group.agree, bool)
+        with pytest.raises(ValueError, match="reward must be one of"):
+            rollout_step(env, planner, torch.Generator(), reward="exact")
+    finally:
+        env.close()
+
+
+def test_scorp_train_gives_the_same_run_with_two_worker_processes(bundle: Path, tmp_path: Path) -> None:
+    from scorp_sumo.cli import main
+
+    common = ["train", "--data", str(bundle), "--iterations", "1", "--episodes", "2", "--episode-seconds", "2",
+              "--candidates", "3", "--horizon-steps", "20", "--lr", "1e-4", "--gate", "none", "--pairs-per-group", "8"]
+    assert main([*common, "--out", str(tmp_path / "one")]) == 0
+    assert main([*common, "--out", str(tmp_path / "two"), "--workers", "2"]) == 0
+    a = torch.load(tmp_path / "one" / "last.pt", weights_only=True)
+    b = torch.load(tmp_path / "two" / "last.pt", weights_only=True)
+    # Episodes are seeded by (seed, iteration, episode) and used in episode order: who ran them does not matter.
+    for k in a["model"]:
+        torch.testing.assert_close(a["model"][k], b["model"][k], atol=1e-6, rtol=1e-5)
+    logs = [next(csv.DictReader((tmp_path / run / "log.csv").open())) for run in ("one", "two")]
+    assert logs[0]["env_steps"] == logs[1]["env_steps"] and logs[0]["reward_mean"] == logs[1]["reward_mean"]

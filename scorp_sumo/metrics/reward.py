@@ -1,11 +1,16 @@
 """The dense planning reward R_ENV of G candidate joint plans, from the states a co-simulation branch returns.
 
-    R_ENV(g) = mean over controlled agents a of  sum_{h=1..H} [ w_c R_coll + w_o R_offroad + w_e R_eff + w_k R_kin ]
+    R_ENV(g) = mean over controlled agents a of (1/H) sum_{h=1..H} [w_c R_coll + w_o R_offroad + w_e R_eff + w_k R_kin]
+
+a per-step reward (the mean over the horizon, not the sum), so its scale does not depend on H and the
+variance gate's thresholds (std1/std2 = 0.03/0.06) are in units of one step's reward.
 
 R_coll(h) = -1 where the agent's box overlaps any other valid agent (controlled or background: vehicles,
 pedestrians, cyclists) at step h; R_offroad(h) = -1 where a corner is off the road; R_eff(h) =
-max((s_h - s_{h-1}) / s_max, 0) with s the arc length along the agent's route; R_kin(h) = -1 where
-the step h-1 → h is kinematically infeasible (weight 0 by default: logged only). See docs/metrics.md.
+max((s_h - s_{h-1}) / s_max, 0) with s the arc length along the agent's route, 0 at a step with a
+collision or off the road (``safe_progress``: cutting across the kerb or through a car earns no
+progress); R_kin(h) = -1 where the step h-1 → h is kinematically infeasible (weight 0 by default:
+logged only). See docs/metrics.md.
 
 Trajectories have T = H + 1 states: index 0 is the current state (the same for every candidate),
 1..H the states after each planned step.
@@ -37,6 +42,9 @@ class RewardConfig:
         default=1.5, metadata={"help": "metres per step that earn the full progress reward of 1 (15 m/s x 0.1 s)"})
     clip_progress: bool = field(
         default=False, metadata={"help": "cap the progress step reward at 1 (no reward for going beyond s_max)"})
+    safe_progress: bool = field(default=True, metadata={
+        "help": "progress earns nothing at a step where the agent collides or is off the road (as nuPlan's "
+                "multiplier metrics); off: progress counts wherever it is made"})
 
     def __post_init__(self) -> None:
         for name in ("w_collision", "w_offroad", "w_efficiency", "w_kinematics"):
@@ -53,7 +61,7 @@ class RewardConfig:
 
 @dataclass(frozen=True)
 class Reward:
-    total: np.ndarray  # (G,) R_ENV per candidate
+    total: np.ndarray  # (G,) R_ENV per candidate (per-step mean over the horizon)
     terms: dict[str, np.ndarray]  # term → (G, A) unweighted per-agent sums over the horizon (penalties <= 0)
     agent_valid: np.ndarray  # (G, A) bool: agents in the average (valid at some step 1..H)
 
@@ -78,11 +86,13 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
            else np.zeros_like(step_valid))
     s = routes.project(ctrl_boxes[..., :2])  # (G, A, T)
     eff = progress_steps(s, ctrl_valid, config.s_max, config.clip_progress)  # (G, A, H)
+    if config.safe_progress:
+        eff = np.where(coll | off, 0.0, eff)
     states = np.concatenate([ctrl_boxes[..., :3], ctrl_speed[..., None]], axis=-1)  # (G, A, T, 4)
     bad = infeasible_steps(states, ctrl_valid, kin)  # (G, A, H)
     terms = {"collision": -coll.sum(axis=-1, dtype=np.float64), "offroad": -off.sum(axis=-1, dtype=np.float64),
              "efficiency": eff.sum(axis=-1), "kinematics": -bad.sum(axis=-1, dtype=np.float64)}
-    per_agent = sum(config.weight(k) * terms[k] for k in TERMS)  # (G, A)
+    per_agent = sum(config.weight(k) * terms[k] for k in TERMS) / (t - 1)  # (G, A) per step
     agent_valid = step_valid.any(axis=-1)
     count = agent_valid.sum(axis=-1)
     total = np.where(count > 0, (per_agent * agent_valid).sum(axis=-1) / np.maximum(count, 1), 0.0)

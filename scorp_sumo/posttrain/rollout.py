@@ -5,18 +5,30 @@ log-likelihoods); each candidate's R_ENV over the reward horizon comes from the 
 candidate in its own exact copy of SUMO with the background reacting to it (`CoSim.branch`); the best
 candidate's first T_a steps are executed. The group (scene, chains, behaviour log-likelihoods, CAV
 rows, rewards) is what the update consumes.
+
+Reward modes: ``"sumo"`` scores every candidate in a SUMO branch; ``"fast"`` scores the planned
+trajectories against a constant-velocity background (`fast_planning_reward`, no SUMO), several times
+cheaper and blind to how the background reacts. Either way the step can also compute the other mode's
+best candidate (``check``; free in SUMO mode, a branch in fast mode), and `Group.agree` records whether
+both picked the same one.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import time
 from dataclasses import dataclass
 
 import numpy as np
 import torch
 
+from scorp_sumo.metrics import Reward, fast_planning_reward
 from scorp_sumo.planner import Planner
 from scorp_sumo.scene import SceneContext, cav_plans
+from scorp_sumo.sim.cosim import Snapshot
 from scorp_sumo.sim.env import ScorpEnv, branch_reward
+
+REWARD_MODES = ("sumo", "fast")
 
 
 @dataclass
@@ -30,26 +42,80 @@ class Group:
     plans: np.ndarray  # (G, A_cav, H, 4) the candidates' CAV states in SUMO coordinates over the reward horizon
     rewards: np.ndarray  # (G,) R_ENV over the reward horizon
     best: int  # the candidate executed (its first T_a steps)
+    agree: bool | None = None  # whether the other reward mode picked the same best candidate (None: not checked)
+    seconds: dict[str, float] = dataclasses.field(default_factory=dict)  # sample, branch, reward, execute
+    terms: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)  # term -> (G,) per agent-step, unweighted
+
+
+def step_rates(reward: Reward, horizon: int) -> dict[str, np.ndarray]:
+    """Each R_ENV term per agent-step (G,), unweighted: the mean over valid agents of its sum over the
+    ``horizon`` steps / horizon (collision -0.1: the CAVs overlap something at 10 % of their steps)."""
+    count = np.maximum(reward.agent_valid.sum(-1), 1)  # (G,)
+    return {k: (v * reward.agent_valid).sum(-1) / count / horizon for k, v in reward.terms.items()}
+
+
+def fast_rewards(env: ScorpEnv, snap: Snapshot, plans: np.ndarray) -> Reward:
+    """R_ENV of CAV plans (G, A_cav, H, 4) in SUMO coordinates from the planned states alone: every other
+    agent of ``snap`` goes on at constant velocity."""
+    n, a = snap.num_cavs, snap.agents
+    g, _, h, _ = plans.shape
+    current = np.stack([a.x, a.y, a.heading, a.speed], -1)  # (N, 4)
+    states = np.concatenate([np.broadcast_to(current[None, :n, None], (g, n, 1, 4)), plans], axis=2)  # (G, n, H+1, 4)
+    size = snap.boxes()[:, 3:5]  # (N, 2)
+    valid = np.broadcast_to(a.valid[None, :n, None], (g, n, h + 1))
+    config = dataclasses.replace(env.config.reward, horizon=h)
+    return fast_planning_reward(states, size[:n], valid, current[n:], size[n:], a.valid[n:], env.routes, env.road,
+                                config)
 
 
 def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, candidates: int = 10,
-                 horizon_steps: int = 40, sample_sigma_min: float = 0.2) -> tuple[Group, tuple]:
-    """Sample, score in SUMO, execute the best: returns the group and ``env.follow``'s 5-tuple of the executed
-    T_a steps. ``env`` must have been reset."""
+                 horizon_steps: int = 40, sample_sigma_min: float = 0.2, reward: str = "sumo",
+                 check: bool = True) -> tuple[Group, tuple]:
+    """Sample, score (``reward``: "sumo" branches or "fast"), execute the best: returns the group and
+    ``env.follow``'s 5-tuple of the executed T_a steps. ``check``: also find the other mode's best candidate.
+    ``env`` must have been reset."""
+    if reward not in REWARD_MODES:
+        raise ValueError(f"rollout_step: reward must be one of {REWARD_MODES}, got {reward!r}")
     snap = env.snapshot
     if snap is None:
         raise RuntimeError("rollout_step: reset the environment first")
     cfg = planner.config
+    seconds = dict.fromkeys(("sample", "branch", "reward", "execute"), 0.0)
+    tick = time.perf_counter()
+
+    def lap(name: str) -> None:
+        nonlocal tick
+        now = time.perf_counter()
+        seconds[name] += now - tick
+        tick = now
+
     ctx, chosen = env.scene(snap)
     out = planner.plan(ctx, candidates, generator, return_chain=True, sample_sigma_min=sample_sigma_min)
     n = snap.num_cavs
     current = np.stack([snap.agents.x[:n], snap.agents.y[:n], snap.agents.heading[:n], snap.agents.speed[:n]], -1)
     plans = cav_plans(out.states[0], ctx.frame[0], chosen, current, min(horizon_steps, cfg.plan_steps))
-    rewards = branch_reward(env.sim.branch(plans), env.routes, env.road, env.config.reward).total  # (G,)
+    lap("sample")
+
+    def sumo_rewards() -> Reward:
+        branched = env.sim.branch(plans)
+        lap("branch")
+        return branch_reward(branched, env.routes, env.road, env.config.reward)
+
+    fast = fast_rewards(env, snap, plans)  # cheap: computed in either mode
+    lap("reward")
+    if reward == "sumo":
+        scored, other = sumo_rewards(), fast
+    else:
+        scored, other = fast, sumo_rewards() if check else None
+    lap("reward")
+    rewards = scored.total  # (G,)
     best = int(np.argmax(rewards))
+    agree = bool(int(np.argmax(other.total)) == best) if other is not None else None
     result = env.follow(plans[best, :, : cfg.exec_steps])
+    lap("execute")
     agents = ctx.agent_valid & ctx.agent_controlled  # (1, A)
-    return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best), result
+    return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, seconds,
+                 step_rates(scored, plans.shape[2])), result
 
 
-__all__ = ["Group", "rollout_step"]
+__all__ = ["REWARD_MODES", "Group", "fast_rewards", "rollout_step", "step_rates"]

@@ -1,15 +1,17 @@
 """`scorp train`: online VG-GRPO post-training in the SUMO closed loop, read top to bottom.
 
     for iteration:
-        for each episode of the iteration (scenarios cycled, seeded by (seed, iteration, episode)):
-            reset; every T_a steps: rollout_step (G candidates scored in SUMO, the best executed) -> group
+        rollouts: the iteration's episodes (scenarios cycled) over the worker pool, each with θ_old's weights;
+                  every T_a steps rollout_step: G candidates scored (SUMO branches or fast), the best executed
         update_epoch over the iteration's groups (mini-batches of sampled (candidate, step) pairs)
-        log.csv row, collapse alarm, atomic checkpoint RUN/last.pt
+        log.csv row (and TensorBoard when installed), collapse alarm, atomic checkpoint RUN/last.pt
 
-One process drives the co-simulation (libsumo: one simulation per process; branches fork exact copies).
-An episode whose scenario fails (a SUMO error mid-rollout) is logged and skipped. `--resume` continues
-from RUN/last.pt exactly: every episode is seeded by its (iteration, episode), and the checkpoint holds
-model, optimiser, reference weights, generator state and iteration.
+libsumo holds one simulation per process: `--workers N` runs episodes in N processes (`--ray`: Ray actors,
+the way past one machine), `--workers 1` in this one. Episode e of iteration i samples and resets with its
+own seed (from (seed, i, e)) and its groups are used in episode order, so a run does not depend on how many
+workers ran it. An episode that fails (a SUMO error mid-rollout) is logged and skipped; an iteration whose
+episodes all fail stops the run. `--resume` continues from RUN/last.pt exactly: it holds model, optimiser,
+reference weights, the update's generator state and the iteration.
 """
 
 from __future__ import annotations
@@ -18,28 +20,36 @@ import argparse
 import copy
 import csv
 import dataclasses
+import json
 import math
 import statistics
 import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 
 from scorp_sumo.config import add_config_arguments, config_from_args
-from scorp_sumo.planner import CheckpointError, Planner, load_checkpoint, save_checkpoint
+from scorp_sumo.dynamics import ControlNormalizer
+from scorp_sumo.planner import CheckpointError, Planner, PlannerConfig, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
-from scorp_sumo.posttrain.rollout import Group, rollout_step
-from scorp_sumo.posttrain.update import update_epoch
-from scorp_sumo.sim.cosim import ScenarioSource, SimConfig
+from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
+from scorp_sumo.posttrain.update import LIKELIHOODS, update_epoch
+from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
-from scorp_sumo.sim.sumo_log import SimulationError
+from scorp_sumo.sim.fork import available_cpus
+from scorp_sumo.sim.workers import InlinePool, Job, RayWorkerPool, WorkerPool
 from scorp_sumo.train.data import scene_config
 
+TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
-           "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm", "failed_episodes", "seconds")
+           "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm",
+           "failed_episodes", "agreement",
+           *(f"seconds_{t}" for t in TIMES), "seconds_update", "seconds")
+
 
 
 @dataclass(frozen=True)
@@ -53,27 +63,55 @@ class PostTrainConfig:
     episode_seconds: float = field(default=8.0, metadata={"help": "episode length (s)"})
     candidates: int = field(default=10, metadata={"help": "G, candidates per outer step"})
     horizon_steps: int = field(default=40, metadata={"help": "reward horizon (steps of 0.1 s)"})
+    reward: str = field(default="sumo", metadata={
+        "help": "sumo: every candidate scored in a SUMO branch, the background reacting; fast: planned "
+                "trajectories against a constant-velocity background"})
+    agreement_every: int = field(default=4, metadata={
+        "help": "in fast mode, every Nth outer step also branches in SUMO to log how often both modes pick the "
+                "same best candidate (0: never); SUMO mode checks every step (free)"})
     batch_size: int = field(default=16, metadata={"help": "sampled (candidate, step) pairs per update"})
+    pairs_per_group: int = field(default=0, metadata={
+        "help": "(candidate, step) pairs drawn per kept group for the epoch (0: all G x K; fewer: a cheaper "
+                "update, the time of a CPU run goes to it)"})
     lr: float = field(default=1e-5, metadata={"help": "AdamW learning rate"})
     beta: float = field(default=0.1, metadata={"help": "KL weight (k3 estimator, frozen reference)"})
     clip_low: float = field(default=0.15, metadata={"help": "ratio clip below 1"})
     clip_high: float = field(default=0.2, metadata={"help": "ratio clip above 1"})
     gate: str = field(default="0.03,0.06", metadata={"help": "variance gate STD1,STD2, or none (plain GRPO)"})
+    likelihood: str = field(default="sum", metadata={
+        "help": "sum: the joint log-likelihood of a transition over the CAVs' controls, the scale the clip range "
+                "and beta are meant for; mean: per control dimension (as DDPO / Flow-GRPO)"})
     sample_sigma_min: float = field(default=0.2, metadata={"help": "lower clamp of the sampling std"})
     grad_clip: float = field(default=1.0, metadata={"help": "gradient-norm clip"})
     alarm_factor: float = field(default=5.0, metadata={
-        "help": "collapse alarm when grad norm or KL exceeds this multiple of its running median"})
+        "help": "collapse alarm when grad norm or KL exceeds this multiple of its median over the last "
+                "--alarm-window iterations (and grad norm the clip, KL --alarm-kl-floor)"})
+    alarm_window: int = field(default=10, metadata={"help": "iterations of the alarm's running median"})
+    alarm_kl_floor: float = field(default=0.01, metadata={
+        "help": "KL (per dimension, k3) below which no alarm fires: KL grows geometrically from ~0 as the policy "
+                "leaves the reference, which is no collapse"})
+    workers: int = field(default=1, metadata={"help": "rollout worker processes (1: this process)"})
+    ray: bool = field(default=False, metadata={"help": "rollout workers as Ray actors (RAY_ADDRESS: a cluster)"})
     seed: int = field(default=0, metadata={"help": "seed of sampling and episodes"})
     resume: bool = field(default=False, metadata={"help": "continue from OUT/last.pt"})
 
     def __post_init__(self) -> None:
         if self.method != "vggrpo":
             raise ValueError(f"PostTrainConfig.method: only 'vggrpo' so far, got {self.method!r}")
-        for name in ("iterations", "episodes", "candidates", "horizon_steps", "batch_size"):
+        for name in ("iterations", "episodes", "candidates", "horizon_steps", "batch_size", "workers",
+                     "alarm_window"):
             if getattr(self, name) < 1:
                 raise ValueError(f"PostTrainConfig.{name} must be >= 1, got {getattr(self, name)}")
+        if self.pairs_per_group < 0:
+            raise ValueError(f"PostTrainConfig.pairs_per_group must be >= 0, got {self.pairs_per_group}")
         if self.candidates < 2:
             raise ValueError("PostTrainConfig.candidates must be >= 2 (a group needs a spread)")
+        if self.reward not in REWARD_MODES:
+            raise ValueError(f"PostTrainConfig.reward must be one of {REWARD_MODES}, got {self.reward!r}")
+        if self.likelihood not in LIKELIHOODS:
+            raise ValueError(f"PostTrainConfig.likelihood must be one of {LIKELIHOODS}, got {self.likelihood!r}")
+        if self.agreement_every < 0:
+            raise ValueError(f"PostTrainConfig.agreement_every must be >= 0, got {self.agreement_every}")
         self.gate_values()  # validates
 
     def gate_values(self) -> tuple[float, float] | None:
@@ -97,35 +135,104 @@ def gate_counts(groups: list[Group], gate: tuple[float, float] | None) -> tuple[
     return int(counts[DROPPED]), int(counts[RAW]), int(counts[NORMALISED])
 
 
+def collapse_alarms(row: dict[str, float], history: dict[str, list[float]], config: PostTrainConfig) -> list[str]:
+    """Which of grad_norm and kl in ``row`` spike: above alarm_factor × the median of their last alarm_window
+    values in ``history`` and above their floor (the clip for grad norm, alarm_kl_floor for KL)."""
+    floors = {"grad_norm": config.grad_clip, "kl": config.alarm_kl_floor}
+    return [k for k in ("grad_norm", "kl") if history[k] and math.isfinite(row[k]) and row[k] > max(
+        config.alarm_factor * statistics.median(history[k][-config.alarm_window:]), floors[k])]
+
+
+def episode_seed(seed: int, iteration: int, episode: int) -> int:
+    """The seed of episode ``episode`` of iteration ``iteration`` (sampling and SUMO), whoever runs it; below
+    2**31, as SUMO's --seed takes it."""
+    return int(np.random.SeedSequence([seed, iteration, episode]).generate_state(1)[0]) % 2**31
+
+
+@dataclass
+class EpisodeRollout:
+    groups: list[Group]
+    steps: int  # simulation steps executed
+
+
+_PLANNERS: dict[str, Planner] = {}  # a worker's planner, built once per architecture; weights loaded per episode
+
+
+@dataclass(frozen=True)
+class RolloutEpisode:
+    """The episode function the pools run, ``fn(sim, job)``: one closed-loop episode of rollout steps with θ_old.
+    Picklable: θ_old's weights travel with it to the workers, once per iteration."""
+
+    planner: dict[str, Any]  # config (dict), normalizer (dict), model (state dict)
+    env: EnvConfig
+    config: PostTrainConfig
+    threads: int = 0  # torch threads in a worker process (0: leave as is)
+
+    def policy(self) -> Planner:
+        key = json.dumps(self.planner["config"], sort_keys=True)
+        if key not in _PLANNERS:
+            _PLANNERS[key] = Planner(PlannerConfig.from_dict(self.planner["config"])).eval()
+        planner = _PLANNERS[key]
+        planner.model.load_state_dict(self.planner["model"])
+        planner.model.normalizer = ControlNormalizer.from_dict(self.planner["normalizer"])
+        return planner
+
+    def __call__(self, sim: CoSim, job: Job) -> EpisodeRollout:
+        if self.threads:
+            torch.set_num_threads(self.threads)
+        config, planner = self.config, self.policy()
+        generator = torch.Generator().manual_seed(job.seed)
+        env = ScorpEnv(sim, self.env)
+        env.reset(seed=job.seed)
+        groups, steps = [], 0
+        while True:
+            check = config.reward == "sumo" or (config.agreement_every > 0
+                                                and len(groups) % config.agreement_every == 0)
+            group, (_, _, terminated, truncated, info) = rollout_step(
+                env, planner, generator, config.candidates, config.horizon_steps, config.sample_sigma_min,
+                config.reward, check)
+            groups.append(group)
+            steps += len(info["snapshots"])
+            if terminated or truncated:
+                return EpisodeRollout(groups, steps)
+
+
+def open_pool(config: PostTrainConfig, sim: SimConfig) -> InlinePool | WorkerPool | RayWorkerPool:
+    if config.ray:
+        return RayWorkerPool(config.workers, sim)
+    return InlinePool(sim) if config.workers == 1 else WorkerPool(config.workers, sim)
+
+
 def _mean(stats: list[dict[str, float]], key: str) -> float:
     return float(np.mean([s[key] for s in stats])) if stats else math.nan
 
 
-def run_episode(env: ScorpEnv, planner: Planner, generator: torch.Generator, config: PostTrainConfig,
-                seed: int) -> tuple[list[Group], int]:
-    """One closed-loop episode: the groups of its outer steps and the simulation steps it ran."""
-    env.reset(seed=seed)
-    groups, steps = [], 0
-    while True:
-        group, (_, _, terminated, truncated, info) = rollout_step(
-            env, planner, generator, config.candidates, config.horizon_steps, config.sample_sigma_min)
-        groups.append(group)
-        steps += len(info["snapshots"])
-        if terminated or truncated:
-            return groups, steps
+def _tensorboard(out: Path) -> Any:
+    """A SummaryWriter on RUN/ when tensorboard is installed, else None."""
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        return None
+    return SummaryWriter(str(out))
+
+
+def _progress(text: str) -> None:
+    if sys.stderr.isatty():
+        print(f"\r{text}", end="", file=sys.stderr, flush=True)
 
 
 def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]]:
     """Run post-training to ``config.iterations``; returns this call's log rows."""
     if not config.data:
         raise ValueError("scorp train: --data names no scenario")
-    sources = [ScenarioSource.open(path) for path in config.data]  # a bad one fails here, before RUN is written
+    for path in config.data:  # a bad scenario fails here, before RUN is written
+        ScenarioSource.open(path)
     out = Path(config.out)
     last = out / "last.pt"
     planner = Planner.from_checkpoint(config.init)
     reference = copy.deepcopy(planner).eval().requires_grad_(False)
     optimizer = torch.optim.AdamW(planner.model.parameters(), lr=config.lr, weight_decay=0.0)
-    generator = torch.Generator().manual_seed(config.seed)
+    generator = torch.Generator().manual_seed(config.seed)  # the update's mini-batch order
     start = 0
     if config.resume:
         state = load_checkpoint(last, expect=planner.config)
@@ -135,9 +242,11 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
         generator.set_state(state["rng"])
         start = int(state["iteration"])
     cfg = planner.config
-    env_config = EnvConfig(sim=SimConfig(cav_selection="roles", max_cavs=cfg.num_agents,
-                                         polyline_points=cfg.num_points, episode_seconds=config.episode_seconds),
-                           scene=scene_config(cfg))
+    pooled = config.workers > 1 or config.ray
+    share = max(1, available_cpus() // config.workers)  # a worker's threads and branch processes
+    sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
+                    episode_seconds=config.episode_seconds, branch_workers=share if pooled else 0)
+    env_config = EnvConfig(sim=sim, scene=scene_config(cfg))
     gate, clip = config.gate_values(), (config.clip_low, config.clip_high)
     out.mkdir(parents=True, exist_ok=True)
     log_path = out / "log.csv"
@@ -147,43 +256,56 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             for row in csv.DictReader(f):
                 history["grad_norm"].append(float(row["grad_norm"]))
                 history["kl"].append(float(row["kl"]))
+    board = _tensorboard(out)
     rows = []
-    with log_path.open("a" if config.resume else "w", newline="") as f:
+    with log_path.open("a" if config.resume else "w", newline="") as f, open_pool(config, sim) as pool:
         writer = csv.DictWriter(f, COLUMNS)
         if not config.resume:
             writer.writeheader()
         for iteration in range(start, config.iterations):
             tick = time.perf_counter()
-            groups, steps, failed = [], 0, 0
-            for e in range(config.episodes):
-                env = ScorpEnv(sources[(iteration * config.episodes + e) % len(sources)], env_config)
-                try:
-                    seed = config.seed * 100_003 + iteration * 97 + e
-                    new, n = run_episode(env, planner, generator, config, seed)
-                    groups += new
-                    steps += n
-                except SimulationError as err:
-                    failed += 1
-                    print(f"scorp train: episode skipped ({err})", file=sys.stderr)
-                finally:
-                    env.close()
+            episode = RolloutEpisode({"config": cfg.to_dict(), "normalizer": planner.normalizer.to_dict(),
+                                      "model": planner.model.state_dict()}, env_config, config,
+                                     threads=share if pooled else 0)
+            jobs = [Job(config.data[(iteration * config.episodes + e) % len(config.data)],
+                        episode_seed(config.seed, iteration, e), (("episode", e),)) for e in range(config.episodes)]
+            results = []
+            for result in pool.run(episode, jobs):
+                results.append(result)
+                _progress(f"iteration {iteration + 1}/{config.iterations}: episode {len(results)}/{len(jobs)}")
+                if not result.ok:
+                    print(f"\nscorp train: episode skipped ({result.job.scenario}: {result.error})", file=sys.stderr)
+            results.sort(key=lambda r: r.job.option("episode"))
+            rollouts = [r.value for r in results if r.ok]
+            if not rollouts:
+                raise RuntimeError(f"every episode of iteration {iteration + 1} failed; the first: "
+                                   f"{results[0].job.scenario}: {results[0].error}")
+            groups = [g for r in rollouts for g in r.groups]
+            updating = time.perf_counter()
             stats = update_epoch(planner, reference, groups, optimizer, generator, config.batch_size, config.beta,
-                                 clip, gate, config.grad_clip)
-            rewards = np.concatenate([g.rewards for g in groups]) if groups else np.zeros(0)
+                                 clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group)
+            update_seconds = time.perf_counter() - updating
+            rewards = np.concatenate([g.rewards for g in groups])
             dropped, raw, normalised = gate_counts(groups, gate)
+            checked = [g.agree for g in groups if g.agree is not None]
 
-            row = {"iteration": iteration + 1, "env_steps": steps,
-                   "reward_mean": float(rewards.mean()) if rewards.size else math.nan,
-                   "reward_std": float(rewards.std()) if rewards.size else math.nan,
-                   "gate_dropped": dropped, "gate_raw": raw, "gate_normalised": normalised, "kl": _mean(stats, "kl"),
+            row = {"iteration": iteration + 1, "env_steps": sum(r.steps for r in rollouts),
+                   "reward_mean": float(rewards.mean()), "reward_std": float(rewards.std()),
+                   "gate_dropped": dropped, "gate_raw": raw, "gate_normalised": normalised,
+                   "collision_rate": -float(np.concatenate([g.terms["collision"] for g in groups]).mean()),
+                   "offroad_rate": -float(np.concatenate([g.terms["offroad"] for g in groups]).mean()),
+                   "progress": float(np.concatenate([g.terms["efficiency"] for g in groups]).mean()),
+                   "kl": _mean(stats, "kl"),
                    "grad_norm": max((s["grad_norm"] for s in stats), default=math.nan),
                    "clip_fraction": _mean(stats, "clip_fraction"), "policy_loss": _mean(stats, "loss"),
-                   "failed_episodes": failed}
-            alarms = [k for k in ("grad_norm", "kl") if history[k] and math.isfinite(row[k])
-                      and row[k] > config.alarm_factor * statistics.median(history[k])]
+                   "failed_episodes": len(results) - len(rollouts),
+                   "agreement": float(np.mean(checked)) if checked else math.nan,
+                   **{f"seconds_{t}": round(sum(g.seconds[t] for g in groups), 3) for t in TIMES},
+                   "seconds_update": round(update_seconds, 3)}
+            alarms = collapse_alarms(row, history, config)
             row["alarm"] = "+".join(alarms)
             if alarms:
-                print(f"scorp train: collapse alarm at iteration {iteration + 1}: {row['alarm']} beyond "
+                print(f"\nscorp train: collapse alarm at iteration {iteration + 1}: {row['alarm']} beyond "
                       f"{config.alarm_factor}x its running median", file=sys.stderr)
             for k in history:
                 if math.isfinite(row[k]):
@@ -191,15 +313,23 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             row["seconds"] = round(time.perf_counter() - tick, 2)
             writer.writerow(row)
             f.flush()
+            if board is not None:
+                for k, v in row.items():
+                    if k not in ("iteration", "alarm"):
+                        board.add_scalar(k, v, iteration + 1)
+                board.flush()
             rows.append(row)
             if not quiet:
-                print(f"iteration {iteration + 1}/{config.iterations}: reward {row['reward_mean']:.4f}, "
-                      f"dropped {dropped}/{len(groups)} groups, kl {row['kl']:.2e}", file=sys.stderr)
+                print(f"\riteration {iteration + 1}/{config.iterations}: reward {row['reward_mean']:.4f}, "
+                      f"dropped {dropped}/{len(groups)} groups, kl {row['kl']:.2e}, {row['seconds']:.0f} s",
+                      file=sys.stderr)
             save_checkpoint(last, {"config": cfg.to_dict(), "model": planner.model.state_dict(),
                                    "normalizer": planner.normalizer.to_dict(), "step": iteration + 1,
                                    "reference": reference.model.state_dict(), "optimizer": optimizer.state_dict(),
                                    "rng": generator.get_state(), "iteration": iteration + 1,
                                    "posttrain_config": dataclasses.asdict(config)})
+    if board is not None:
+        board.close()
     return rows
 
 
@@ -207,7 +337,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     config = config_from_args(PostTrainConfig, args)
     try:
         rows = train(config)
-    except (CheckpointError, ValueError) as err:
+    except (CheckpointError, ValueError, RuntimeError) as err:
         print(f"scorp train: error: {err}", file=sys.stderr)
         return 1
     print(f"post-trained {len(rows)} iterations -> {Path(config.out) / 'last.pt'}")

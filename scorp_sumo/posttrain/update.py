@@ -1,9 +1,18 @@
 """One epoch of VG-GRPO updates over a rollout buffer of groups: mini-batches of sampled (candidate,
 denoising step) pairs, so an update never pushes all G × K chain steps through the network.
 
-Per pair: the current policy's log-likelihood (with gradients), the behaviour one stored with the group
-(θ_old), the frozen reference's, the candidate's gated advantage and the step's discount; the loss is
-`scorp_sumo.posttrain.loss.vggrpo_loss`. Groups the gate drops contribute no pair.
+A mini-batch goes through the network as one batch, one scene row per pair (its group's scene, its
+candidate's chain). Per pair: the current policy's log-likelihood (with gradients), the behaviour one
+stored with the group (θ_old), the frozen reference's, the candidate's gated advantage and the step's
+discount; the loss is `scorp_sumo.posttrain.loss.vggrpo_loss`. Groups the gate drops contribute no pair.
+
+Likelihoods: ``likelihood="sum"`` (default) is a transition's joint log-likelihood over the CAVs' T_p × 2
+controls, so the clip range [1 − 0.15, 1 + 0.2] bounds the change of the joint density and β weighs the
+joint KL; ``"mean"`` divides by the number of those controls, as DDPO and Flow-GRPO do for images. With
+"mean" the ratio hardly ever leaves the clip range and the KL term is ~1/(CAVs · T_p · 2) as strong.
+Measured on the small preset (15 iterations, seed 0, 18 closed-loop episodes on the training scenarios):
+"mean" drove the planner faster and into more collisions (CR 2.8 → 11.1 %, AS 10.6 → 13.3 m/s), "sum"
+did not (CR 0.0 %, AS 10.8 m/s).
 """
 
 from __future__ import annotations
@@ -17,21 +26,25 @@ from scorp_sumo.planner import Planner
 from scorp_sumo.posttrain.advantage import GATE, group_advantages
 from scorp_sumo.posttrain.loss import CLIP, vggrpo_loss
 from scorp_sumo.posttrain.rollout import Group
+from scorp_sumo.scene import SceneContext
 
 
-def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None,
-             generator: torch.Generator) -> tuple[torch.Tensor, torch.Tensor]:
-    """Every (group, candidate, chain position) of the groups the gate keeps, shuffled: (N, 3) long, and the
-    advantage of each (N,)."""
+def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None, generator: torch.Generator,
+             per_group: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
+    """Every (group, candidate, chain position) of the groups the gate keeps, or ``per_group`` of each drawn
+    without replacement (0: all G × K), shuffled: (N, 3) long, and the advantage of each (N,)."""
     rows, advantages = [], []
     for i, group in enumerate(groups):
         adv, kept = group_advantages(torch.as_tensor(group.rewards, dtype=torch.float32), gate)  # (G,), ()
         if not bool(kept):
             continue
         g, k = group.chain.shape[1], group.chain.shape[2] - 1
-        cand, pos = torch.meshgrid(torch.arange(g), torch.arange(k), indexing="ij")
-        rows.append(torch.stack([torch.full((g * k,), i), cand.flatten(), pos.flatten()], -1))
-        advantages.append(adv[cand.flatten()])
+        cand, pos = (t.flatten() for t in torch.meshgrid(torch.arange(g), torch.arange(k), indexing="ij"))
+        if 0 < per_group < g * k:
+            drawn = torch.randperm(g * k, generator=generator)[:per_group]
+            cand, pos = cand[drawn], pos[drawn]
+        rows.append(torch.stack([torch.full_like(cand, i), cand, pos], -1))
+        advantages.append(adv[cand])
     if not rows:
         return torch.zeros((0, 3), dtype=torch.long), torch.zeros(0)
     rows_t, adv_t = torch.cat(rows), torch.cat(advantages)
@@ -39,29 +52,43 @@ def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None,
     return rows_t[order], adv_t[order]
 
 
+LIKELIHOODS = ("mean", "sum")
+
+
+def likelihood_scale(agents: torch.Tensor, dims: int, likelihood: str = "sum") -> float:
+    """The factor on a scene's summed transition log-likelihoods, CAV rows ``agents`` (A,) bool: 1 / (CAVs ×
+    ``dims``) per control dimension (``"mean"``), 1 for the joint sum (``"sum"``)."""
+    if likelihood not in LIKELIHOODS:
+        raise ValueError(f"likelihood must be one of {LIKELIHOODS}, got {likelihood!r}")
+    return 1.0 / max(int(agents.sum()) * dims, 1) if likelihood == "mean" else 1.0
+
+
 def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], optimizer: torch.optim.Optimizer,
                  generator: torch.Generator, batch_size: int = 16, beta: float = 0.1,
                  clip: tuple[float, float] = CLIP, gate: tuple[float, float] | None = GATE,
-                 grad_clip: float = 1.0) -> list[dict[str, float]]:
-    """One pass over all kept pairs in mini-batches of ``batch_size``; one optimiser step each. Returns the
-    logged figures per step (loss, surrogate, kl, clip_fraction, grad_norm, pairs)."""
-    pairs, advantages = pairs_of(groups, gate, generator)
+                 grad_clip: float = 1.0, likelihood: str = "sum", pairs_per_group: int = 0) -> list[dict[str, float]]:
+    """One pass over the kept pairs (all, or ``pairs_per_group`` drawn per group) in mini-batches of
+    ``batch_size``; one optimiser step each. Returns the logged figures per step (loss, surrogate, kl,
+    clip_fraction, grad_norm, pairs)."""
+    pairs, advantages = pairs_of(groups, gate, generator, pairs_per_group)
     weights = policy.diffusion.step_weights()  # (K,) chain order
+    dims = policy.config.plan_steps * 2
     log = []
     for start in range(0, len(pairs), batch_size):
-        by_group = torch.argsort(pairs[start:start + batch_size, 0], stable=True)  # each group's pairs together
-        batch, adv = pairs[start:start + batch_size][by_group], advantages[start:start + batch_size][by_group]
-        logp, logp_old, logp_ref = [], [], []
-        for i in batch[:, 0].unique_consecutive().tolist():
-            mine = batch[:, 0] == i
-            group = groups[i]
-            cand, pos = batch[mine, 1][None], batch[mine, 2][None]  # (1, P_i)
-            logp.append(policy.transition_log_prob(group.context, group.chain, cand, pos, group.agents)[0])
-            with torch.no_grad():
-                logp_ref.append(reference.transition_log_prob(group.context, group.chain, cand, pos, group.agents)[0])
-            logp_old.append((group.log_probs[0, cand[0], pos[0]] * group.agents).sum(-1))
-        loss, stats = vggrpo_loss(torch.cat(logp), torch.cat(logp_old), torch.cat(logp_ref), adv,
-                                  weights[batch[:, 2]], beta, clip)
+        batch, adv = pairs[start:start + batch_size], advantages[start:start + batch_size]  # (P, 3), (P,)
+        mine = [groups[i] for i in batch[:, 0].tolist()]
+        cand, pos = batch[:, 1].tolist(), batch[:, 2:3]  # pair p: candidate cand[p]'s transition pos[p]
+        context = SceneContext.cat([g.context for g in mine])  # one scene row per pair: one batched encode
+        chain = torch.cat([g.chain[:, c] for g, c in zip(mine, cand, strict=True)])[:, None]  # (P, 1, K+1, A, T_p, 2)
+        agents = torch.cat([g.agents for g in mine])  # (P, A)
+        first = torch.zeros_like(pos)  # (P, 1): the one candidate of each row
+        scale = torch.tensor([likelihood_scale(g.agents[0], dims, likelihood) for g in mine])  # (P,)
+        logp = scale * policy.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
+        with torch.no_grad():
+            logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
+        logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
+                                        for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
+        loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, weights[batch[:, 2]], beta, clip)
         if not torch.isfinite(loss):
             raise FloatingPointError(f"post-training loss is {float(loss)} at mini-batch {start // batch_size}")
         optimizer.zero_grad(set_to_none=True)
@@ -72,4 +99,4 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
     return log
 
 
-__all__ = ["pairs_of", "update_epoch"]
+__all__ = ["LIKELIHOODS", "likelihood_scale", "pairs_of", "update_epoch"]

@@ -42,10 +42,17 @@ class EnvConfig:
 class ScorpEnv:
     """One scenario, one process (libsumo): reset → step → ... until truncated (time) or terminated."""
 
-    def __init__(self, scenario: str | Path | ScenarioSource, config: EnvConfig = EnvConfig()) -> None:
-        source = scenario if isinstance(scenario, ScenarioSource) else ScenarioSource.open(scenario)
+    def __init__(self, scenario: str | Path | ScenarioSource | CoSim, config: EnvConfig = EnvConfig()) -> None:
+        """``scenario``: a bundle folder or .sumocfg, an opened source, or a co-simulation built with
+        ``config.sim`` already (a worker pool's, kept between episodes)."""
         self.config = config
-        self.sim = CoSim(source, config.sim)
+        if isinstance(scenario, CoSim):
+            if scenario.config != config.sim:
+                raise ValueError("ScorpEnv: the co-simulation was built with another SimConfig than config.sim")
+            self.sim = scenario
+        else:
+            source = scenario if isinstance(scenario, ScenarioSource) else ScenarioSource.open(scenario)
+            self.sim = CoSim(source, config.sim)
         self.road: OffroadMap | None = None  # built at the first reset, for the CAVs' vehicle classes
         self._road_classes: tuple[str, ...] = ()
         self.routes: Routes | None = None

@@ -1,11 +1,11 @@
 """Parallel co-simulations: one libsumo simulation per worker process, or per Ray actor.
 
-libsumo holds one simulation per process, so parallelism means processes. Both pools share one
+libsumo holds one simulation per process, so parallelism means processes. The pools share one
 interface: `run(jobs)` spreads episodes over the workers and yields one `EpisodeResult` per job,
 in completion order. An episode is a picklable function ``fn(sim: CoSim, job) -> result`` run in
 the worker against that worker's `CoSim` for the job's scenario. A job that raises is reported
 with its error (the worker goes on); a worker that dies is replaced and its job reported as failed:
-no episode is silently lost.
+no episode is silently lost. `InlinePool` runs the same jobs in this process.
 
     with WorkerPool(2, SimConfig()) as pool:
         for r in pool.run(fn, [Job("runs/bundles/x", seed=s) for s in range(8)]):
@@ -170,6 +170,27 @@ class WorkerPool:
         self._workers = []
 
     def __enter__(self) -> WorkerPool:
+        return self
+
+    def __exit__(self, *_exc) -> None:
+        self.close()
+
+
+class InlinePool:
+    """The same interface in this process (no worker to spawn): one episode after another, the CoSim kept
+    between them like a worker's."""
+
+    def __init__(self, config: SimConfig = SimConfig()) -> None:
+        self.config, self._cache, self.replaced = config, _SimCache(config), 0
+
+    def run(self, fn: EpisodeFn, jobs: Iterable[Job]) -> Iterator[EpisodeResult]:
+        for job in jobs:
+            yield run_job(self._cache, fn, job)
+
+    def close(self) -> None:
+        self._cache.close()
+
+    def __enter__(self) -> InlinePool:
         return self
 
     def __exit__(self, *_exc) -> None:

@@ -1,0 +1,5 @@
+"""Closed-loop evaluation: planners and baselines driving the CAVs, scored with the paper's metrics."""
+
+from scorp_sumo.evaluate.closed_loop import DRIVERS, closed_loop_episode
+
+__all__ = ["DRIVERS", "closed_loop_episode"]

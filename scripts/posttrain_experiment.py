@@ -1,0 +1,158 @@
+"""Post-train the shipped `small` checkpoint with VG-GRPO on the bundled training scenarios and compare it
+with the pre-trained one in closed loop on held-out networks; the variance-gate ablation.
+
+    python scripts/posttrain_experiment.py [--seeds 0 1 2] [--iterations 15] [--work runs/make_checkpoint]
+    python scripts/posttrain_experiment.py --ablation [--ablation-iterations 5]
+
+Training data (`scorp train --data`): the six bundled `networks/sumo/*/*.sumocfg` scenarios, one episode
+of each per iteration (SUMO's random flows and routes, seeded per episode). Held-out: the windows that
+scripts/make_checkpoint.py generated on its held-out networks (netgenerate + randomTrips, never seen in
+pre-training); the script checks by network digest that none shares a network with the training data.
+Every training run is a `scorp train` command line, printed before it runs (a finished run is reused).
+Closed loop: the planner drives the CAVs for 8 s, one plan per second; for each seed s the pre-trained
+and seed s's post-trained checkpoint drive the same --episodes held-out episodes with evaluation seed s;
+CR / OR / AS / ADE are the episode means of each, and the table gives mean ± std over the seeds (the
+same on two episodes of each training scenario, to see whether the objective moves the metrics). The
+ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from seed
+0 and reads each log: the fraction of groups dropped / raw / normalised, the grad-norm maximum and
+median, and the collapse alarms. Figures go to OUT/experiment.json (or OUT/ablation.json).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import shlex
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from converters.bundle_format import write_json
+from scorp_sumo.evaluate import closed_loop_episode
+from scorp_sumo.metrics import aggregate, format_aggregate
+from scorp_sumo.planner import Planner
+from scorp_sumo.train.networks import network_split
+
+ROOT = Path(__file__).resolve().parents[1]
+TRAIN = [ROOT / f"networks/sumo/{n}/{n}.sumocfg"
+         for n in ("arterial", "intersection", "merge", "grid_actuated", "random_mixed", "spider_routes")]
+GATES = ("none", "0.00,0.06", "0.03,0.06", "0.03,0.09")
+METRICS = ("CR", "OR", "AS", "ADE")
+
+
+def train(out: Path, seed: int, iterations: int, init: Path, extra: list[str]) -> Path:
+    """Run (or reuse) one `scorp train`; returns its last.pt."""
+    last = out / "last.pt"
+    if last.is_file() and torch.load(last, weights_only=True)["iteration"] >= iterations:
+        print(f"reusing {last} ({iterations} iterations)")
+        return last
+    cmd = ["scorp", "train", "--init", str(init), *(a for c in TRAIN for a in ("--data", str(c))),
+           "--episodes", str(len(TRAIN)), "--iterations", str(iterations), "--seed", str(seed), "--out", str(out),
+           *extra]
+    print("$ " + shlex.join(cmd), flush=True)
+    subprocess.run(cmd, check=True)
+    return last
+
+
+def log_rows(run: Path) -> list[dict[str, float]]:
+    with (run / "log.csv").open() as f:
+        return [{k: float(v) if k != "alarm" else v for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str, float]]:
+    planner = Planner.from_checkpoint(checkpoint)
+    return [closed_loop_episode(planner, folder, seed * 1000 + i) for i, folder in enumerate(held)]
+
+
+def experiment(args: argparse.Namespace, held: list[Path]) -> dict:
+    """Train every seed, then score pre- and post-trained in closed loop on held-out windows and, beside
+    them, on the training scenarios themselves (two episodes each: is the objective the metrics' one?)."""
+    runs = {s: train(args.out / f"seed{s}", s, args.iterations, args.init, args.extra) for s in args.seeds}
+    results: dict = {"train": [str(c) for c in TRAIN], "held_out": [str(h) for h in held], "seeds": {}}
+    print("mean group reward R_ENV per iteration (rows: seeds)")
+    for s, last in runs.items():
+        rewards = [r["reward_mean"] for r in log_rows(last.parent)]
+        slope = float(np.polyfit(np.arange(len(rewards)), rewards, 1)[0])
+        half = len(rewards) // 2
+        print(f"  seed {s}: " + " ".join(f"{r:.3f}" for r in rewards)
+              + f" | first half {np.mean(rewards[:half]):.3f}, second half {np.mean(rewards[half:]):.3f}, "
+                f"slope {slope:+.4f} per iteration")
+        results["seeds"][s] = {"reward_mean": rewards, "slope": slope}
+    for where, scenarios in (("held-out", held), ("training", [c for c in TRAIN for _ in range(2)])):
+        per_seed: dict[str, list] = {"pre-trained": [], "post-trained": []}
+        for s, last in runs.items():
+            for name, ckpt in (("pre-trained", args.init), ("post-trained", last)):
+                tick = time.perf_counter()
+                rows = closed_loop(ckpt, scenarios, s)
+                agg = aggregate(rows)
+                per_seed[name].append({k: agg[k][0] for k in METRICS})
+                results["seeds"][s][f"{name}, {where}"] = rows
+                print(f"  seed {s}, {name}: {len(rows)} {where} episodes ({time.perf_counter() - tick:.0f} s): "
+                      f"{format_aggregate({k: agg[k] for k in METRICS})}", flush=True)
+        print(f"closed loop on {len(scenarios)} {where} episodes, mean ± std over seeds {args.seeds}:")
+        for name, rows in per_seed.items():
+            agg = aggregate(rows)
+            results[f"{name}, {where}"] = {k: list(agg[k]) for k in METRICS}
+            print(f"  {name}: {format_aggregate({k: agg[k] for k in METRICS})}")
+    return results
+
+
+def ablation(args: argparse.Namespace) -> dict:
+    results = {}
+    print(f"gate ablation, seed 0, {args.ablation_iterations} iterations each:")
+    for gate in GATES:
+        run = args.out / f"gate-{gate.replace(',', '-')}"
+        train(run, 0, args.ablation_iterations, args.init, [*args.extra, "--gate", gate])
+        rows = log_rows(run)
+        groups = sum(r["gate_dropped"] + r["gate_raw"] + r["gate_normalised"] for r in rows)
+        frac = {k: sum(r[f"gate_{k}"] for r in rows) / groups for k in ("dropped", "raw", "normalised")}
+        norms = [r["grad_norm"] for r in rows]
+        alarms = sum(1 for r in rows if r["alarm"])
+        results[gate] = {**frac, "grad_norm_max": max(norms), "grad_norm_median": float(np.median(norms)),
+                         "alarms": alarms, "reward_mean": [r["reward_mean"] for r in rows]}
+        print(f"  --gate {gate:10s}: groups dropped {100 * frac['dropped']:5.1f} %, raw {100 * frac['raw']:5.1f} %, "
+              f"normalised {100 * frac['normalised']:5.1f} % of {groups:.0f}; grad norm max {max(norms):.3f}, "
+              f"median {np.median(norms):.3f} (max/median {max(norms) / np.median(norms):.2f}); {alarms} alarms")
+    return results
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--init", type=Path, default=ROOT / "networks/checkpoints/small.pt")
+    parser.add_argument("--work", type=Path, default=ROOT / "runs/make_checkpoint",
+                        help="what scripts/make_checkpoint.py wrote (split.json, held_out/)")
+    parser.add_argument("--out", type=Path, default=ROOT / "runs/posttrain")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--iterations", type=int, default=15)
+    parser.add_argument("--episodes", type=int, default=12, help="held-out closed-loop episodes per seed")
+    parser.add_argument("--ablation", action="store_true", help="run the gate ablation instead")
+    parser.add_argument("--ablation-iterations", type=int, default=5)
+    parser.add_argument("--extra", type=shlex.split, default=shlex.split("--pairs-per-group 40"),
+                        help="further `scorp train` options, one string (default: %(default)s)")
+    args = parser.parse_args()
+    torch.set_num_threads(2)
+    if args.ablation:
+        write_json(args.out / "ablation.json.tmp", ablation(args))
+        (args.out / "ablation.json.tmp").replace(args.out / "ablation.json")
+        return
+    split_file = args.work / "split.json"
+    if not split_file.is_file():
+        sys.exit(f"{split_file}: no split (run scripts/make_checkpoint.py first)")
+    split = json.loads(split_file.read_text())
+    network_split(TRAIN, [ROOT / r["sumocfg"] for r in split["held_out"]])  # raises if a network is shared
+    bundles = [args.work / "held_out" / n for n in split["held_out_bundles"]]
+    held = bundles[:: max(1, len(bundles) // args.episodes)][: args.episodes]  # spread over the held-out networks
+    print(f"training: {len(TRAIN)} bundled scenarios; held-out: {len(held)} windows of "
+          f"{len({h.name.split('-')[0] for h in held})} networks disjoint from them by network digest")
+    results = experiment(args, held)
+    write_json(args.out / "experiment.json.tmp", results)
+    (args.out / "experiment.json.tmp").replace(args.out / "experiment.json")
+
+
+if __name__ == "__main__":
+    main()
