@@ -57,6 +57,20 @@ def test_k3_estimator_is_non_negative_zero_at_equality_and_unbiased() -> None:
     z = torch.randn(400_000, generator=torch.Generator().manual_seed(0), dtype=torch.float64)
     logp, logp_ref = -0.5 * z**2, -0.5 * (z - 1) ** 2
     assert float(k3_kl(logp, logp_ref).mean()) == pytest.approx(0.5, abs=0.02)
+    assert float(k3_kl(logp, logp_ref, kl_max=10.0).mean()) == pytest.approx(0.5, abs=0.02)  # the cap is rare here
+
+
+def test_k3_cap_bounds_an_outlier_and_stops_its_gradient() -> None:
+    logp = torch.tensor([0.0, 25.0, -1.0], requires_grad=True)  # the second: log ratio -25 against the reference
+    ref = torch.tensor([0.3, 0.0, -1.0])
+    uncapped = k3_kl(logp, ref).detach()
+    assert float(uncapped[1]) == pytest.approx(24.0, abs=1e-4)  # e^-25 + 25 - 1
+    assert float(k3_kl(torch.tensor(0.0), torch.tensor(25.0))) > 1e10  # the other side explodes without the cap
+    capped = k3_kl(logp, ref, kl_max=10.0)
+    assert float(capped[1].detach()) == 10.0 and float(k3_kl(torch.tensor(0.0), torch.tensor(25.0), 10.0)) == 10.0
+    torch.testing.assert_close(capped.detach()[[0, 2]], uncapped[[0, 2]])  # ordinary samples are untouched
+    capped.sum().backward()
+    assert float(logp.grad[1]) == 0.0 and float(logp.grad[0]) != 0.0
 
 
 def test_loss_discounts_noisier_steps_and_adds_beta_kl() -> None:

@@ -75,6 +75,8 @@ class PostTrainConfig:
                 "update, the time of a CPU run goes to it)"})
     lr: float = field(default=1e-5, metadata={"help": "AdamW learning rate"})
     beta: float = field(default=0.1, metadata={"help": "KL weight (k3 estimator, frozen reference)"})
+    kl_max: float = field(default=10.0, metadata={
+        "help": "per-sample cap of the k3 KL, its log ratio clamped to +-20 (verl's low_var_kl); inf: no cap"})
     clip_low: float = field(default=0.15, metadata={"help": "ratio clip below 1"})
     clip_high: float = field(default=0.2, metadata={"help": "ratio clip above 1"})
     gate: str = field(default="0.03,0.06", metadata={"help": "variance gate STD1,STD2, or none (plain GRPO)"})
@@ -102,6 +104,8 @@ class PostTrainConfig:
                      "alarm_window"):
             if getattr(self, name) < 1:
                 raise ValueError(f"PostTrainConfig.{name} must be >= 1, got {getattr(self, name)}")
+        if not self.kl_max > 0:
+            raise ValueError(f"PostTrainConfig.kl_max must be > 0, got {self.kl_max}")
         if self.pairs_per_group < 0:
             raise ValueError(f"PostTrainConfig.pairs_per_group must be >= 0, got {self.pairs_per_group}")
         if self.candidates < 2:
@@ -283,7 +287,8 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             groups = [g for r in rollouts for g in r.groups]
             updating = time.perf_counter()
             stats = update_epoch(planner, reference, groups, optimizer, generator, config.batch_size, config.beta,
-                                 clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group)
+                                 clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group,
+                                 config.kl_max)
             update_seconds = time.perf_counter() - updating
             rewards = np.concatenate([g.rewards for g in groups])
             dropped, raw, normalised = gate_counts(groups, gate)

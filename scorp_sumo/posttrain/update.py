@@ -24,7 +24,7 @@ from torch import nn
 
 from scorp_sumo.planner import Planner
 from scorp_sumo.posttrain.advantage import GATE, group_advantages
-from scorp_sumo.posttrain.loss import CLIP, vggrpo_loss
+from scorp_sumo.posttrain.loss import CLIP, KL_MAX, vggrpo_loss
 from scorp_sumo.posttrain.rollout import Group
 from scorp_sumo.scene import SceneContext
 
@@ -66,7 +66,8 @@ def likelihood_scale(agents: torch.Tensor, dims: int, likelihood: str = "sum") -
 def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], optimizer: torch.optim.Optimizer,
                  generator: torch.Generator, batch_size: int = 16, beta: float = 0.1,
                  clip: tuple[float, float] = CLIP, gate: tuple[float, float] | None = GATE,
-                 grad_clip: float = 1.0, likelihood: str = "sum", pairs_per_group: int = 0) -> list[dict[str, float]]:
+                 grad_clip: float = 1.0, likelihood: str = "sum", pairs_per_group: int = 0,
+                 kl_max: float = KL_MAX) -> list[dict[str, float]]:
     """One pass over the kept pairs (all, or ``pairs_per_group`` drawn per group) in mini-batches of
     ``batch_size``; one optimiser step each. Returns the logged figures per step (loss, surrogate, kl,
     clip_fraction, grad_norm, pairs)."""
@@ -88,7 +89,7 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
             logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
         logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
                                         for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
-        loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, weights[batch[:, 2]], beta, clip)
+        loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, weights[batch[:, 2]], beta, clip, kl_max)
         if not torch.isfinite(loss):
             raise FloatingPointError(f"post-training loss is {float(loss)} at mini-batch {start // batch_size}")
         optimizer.zero_grad(set_to_none=True)
