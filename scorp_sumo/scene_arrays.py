@@ -36,3 +36,8 @@ class AgentArrays:
     @property
     def pose(self) -> np.ndarray:
         return np.stack([self.x, self.y, self.heading], axis=-1)
+
+    @property
+    def state(self) -> np.ndarray:
+        """(N, 4) x, y, heading, speed: the state the planner's dynamics and `CoSim.execute` work in."""
+        return np.stack([self.x, self.y, self.heading, self.speed], axis=-1)

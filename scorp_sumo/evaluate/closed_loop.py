@@ -44,8 +44,7 @@ def closed_loop_episode(planner: Planner, scenario: str | Path, seed: int, backg
         generator = torch.Generator().manual_seed(seed)
         t = np.arange(1, cfg.exec_steps + 1) * cfg.dt  # (T_a,)
         while len(snaps) <= config.episode_steps:
-            current = np.stack([snap.agents.x[:a], snap.agents.y[:a], snap.agents.heading[:a],
-                                snap.agents.speed[:a]], -1)  # (A, 4)
+            current = snap.agents.state[:a]  # (A, 4)
             plan = np.repeat(current[:, None], cfg.exec_steps, 1)  # (A, T_a, 4)
             k = len(snaps) - 1
             if driver == "cv":

@@ -59,7 +59,7 @@ def fast_rewards(env: ScorpEnv, snap: Snapshot, plans: np.ndarray) -> Reward:
     agent of ``snap`` goes on at constant velocity."""
     n, a = snap.num_cavs, snap.agents
     g, _, h, _ = plans.shape
-    current = np.stack([a.x, a.y, a.heading, a.speed], -1)  # (N, 4)
+    current = a.state  # (N, 4)
     states = np.concatenate([np.broadcast_to(current[None, :n, None], (g, n, 1, 4)), plans], axis=2)  # (G, n, H+1, 4)
     size = snap.boxes()[:, 3:5]  # (N, 2)
     valid = np.broadcast_to(a.valid[None, :n, None], (g, n, h + 1))
@@ -92,7 +92,7 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     ctx, chosen = env.scene(snap)
     out = planner.plan(ctx, candidates, generator, return_chain=True, sample_sigma_min=sample_sigma_min)
     n = snap.num_cavs
-    current = np.stack([snap.agents.x[:n], snap.agents.y[:n], snap.agents.heading[:n], snap.agents.speed[:n]], -1)
+    current = snap.agents.state[:n]  # (A_cav, 4)
     plans = cav_plans(out.states[0], ctx.frame[0], chosen, current, min(horizon_steps, cfg.plan_steps))
     lap("sample")
 
