@@ -120,7 +120,7 @@ def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
 # --- bulk wire readers against the field-by-field path ----------------------------------------------
 
 BULK_READERS = ("state_table", "polylines", "lane_tails", "lane_state_table")
-FIELD_BY_FIELD = ("_state_rows", "_points", "_lane_links", "_lane_state_rows")
+FIELD_BY_FIELD = ("_state_columns", "_points", "_lane_links", "_lane_state_rows")
 
 
 def assert_identical(a, b, where: str = "scenario") -> None:

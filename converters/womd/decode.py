@@ -42,6 +42,7 @@ from converters.womd.types import (
 from converters.womd.wire_readers import (
     KINDS,
     POLYGON_KINDS,
+    STATE_DTYPES,
     STATE_FIELDS,
     VIEWS,
     build,
@@ -106,13 +107,13 @@ def _neighbors(neighbors) -> tuple[LaneNeighbor, ...]:
     )
 
 
-def _state_rows(proto: pb.Scenario, num_steps: int) -> np.ndarray:
-    """(N, S, 10) float64 table of every track state, in `STATE_FIELDS` order."""
+def _state_columns(proto: pb.Scenario, num_steps: int) -> list[np.ndarray]:
+    """An (N, S) array of every track state's field per `STATE_FIELDS` field, in its wire type (bool for valid)."""
     table = np.zeros((len(proto.tracks), num_steps, len(STATE_FIELDS)), np.float64)
     for i, track in enumerate(proto.tracks):
         if num_steps:
             table[i] = list(map(_STATE_VALUES, track.states))
-    return table
+    return [table[..., k].astype(dtype) for k, dtype in enumerate(STATE_DTYPES)]
 
 
 def _lane_links(lane: pb.LaneCenter) -> tuple[tuple, tuple, tuple, tuple]:
@@ -146,18 +147,11 @@ def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
     for track in proto.tracks:
         if len(track.states) != num_steps:
             raise ValueError(f"track {track.id} has {len(track.states)} states, scenario has {num_steps} timestamps")
-    table = state_table(data, len(proto.tracks), num_steps) if proto.tracks and num_steps else None
-    if table is None:
-        table = np.moveaxis(_state_rows(proto, num_steps), -1, 0)
-    f32 = np.float32
-    return Tracks(
-        ids=np.array([t.id for t in proto.tracks], np.int64),
-        object_type=np.array([t.object_type for t in proto.tracks], np.int8),
-        x=table[0].copy(), y=table[1].copy(), z=table[2].copy(),
-        length=table[3].astype(f32), width=table[4].astype(f32), height=table[5].astype(f32),
-        heading=table[6].astype(f32), vx=table[7].astype(f32), vy=table[8].astype(f32),
-        valid=table[9] > 0.5,
-    )
+    columns = state_table(data, len(proto.tracks), num_steps) if proto.tracks and num_steps else None
+    if columns is None:
+        columns = _state_columns(proto, num_steps)
+    return Tracks(np.array([t.id for t in proto.tracks], np.int64), np.array([t.object_type for t in proto.tracks],
+                                                                              np.int8), *columns)
 
 
 def _signals(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> SignalTable:

@@ -2,13 +2,15 @@
 
 Everything here is plain data: arrays keep WOMD's own units and frame (metres, radians
 counter-clockwise from +x, 10 Hz steps). Map features are keyed by their WOMD feature id.
-The map feature types are slotted: the decoder sets their slots directly, thousands per scenario.
+The map feature types are slotted: the decoder sets their slots directly, thousands per scenario. Lane
+neighbours and boundary segments, the most numerous, are named tuples, which the decoder builds in C.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import IntEnum
+from typing import NamedTuple
 
 import numpy as np
 
@@ -90,16 +92,14 @@ class Tracks:
         return int(hits[0])
 
 
-@dataclass(frozen=True, slots=True)
-class BoundarySegment:
+class BoundarySegment(NamedTuple):
     lane_start_index: int
     lane_end_index: int
     boundary_feature_id: int
     boundary_type: int  # RoadLineType
 
 
-@dataclass(frozen=True, slots=True)
-class LaneNeighbor:
+class LaneNeighbor(NamedTuple):
     feature_id: int
     self_start_index: int
     self_end_index: int

@@ -59,6 +59,11 @@ def build(cls: type[T], *columns: Sequence) -> list[T]:
     return objects
 
 
+def build_tuples(cls: type[T], *columns: Sequence) -> list[T]:
+    """Instances of the named tuple ``cls``, its fields (in order) taken from ``columns``; built in C."""
+    return list(map(tuple.__new__, repeat(cls), zip(*columns, strict=True)))
+
+
 def _split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
     """``items`` cut into consecutive tuples of ``counts`` items each."""
     ends = list(accumulate(counts))
@@ -126,6 +131,14 @@ def _columns(message: type[Message], names: Sequence[str]) -> dict[int, tuple[in
 
 
 _STATE_COLUMNS = _columns(pb.ObjectState, STATE_FIELDS)
+
+
+def _column_dtype(dtype: str) -> type | str:
+    """What a field read as ``dtype`` is kept as: its wire type, a bool as bool."""
+    return bool if dtype == "u1" else dtype
+
+
+STATE_DTYPES = tuple(_column_dtype(dtype) for _, dtype in sorted(_STATE_COLUMNS.values()))
 _STATES_KEY = key(pb.Track, "states", 2)
 _TRACKS_KEY = key(pb.Scenario, "tracks", 2)
 _POINT_SIZE = 3 * 9  # x, y and z, each a key byte and a double
@@ -207,15 +220,17 @@ def _layout(data: bytes, columns: dict[int, tuple[int, str]]) -> list[tuple[int,
     return fields if pos == len(data) else []
 
 
-def _flat_table(buf: np.ndarray, starts: np.ndarray, sizes: np.ndarray,
-                columns: dict[int, tuple[int, str]]) -> np.ndarray | None:
-    """(C, R) float64 fields of R serialized flat messages (absent fields are 0); None if one is not flat.
+def _flat_columns(buf: np.ndarray, starts: np.ndarray, sizes: np.ndarray,
+                  columns: dict[int, tuple[int, str]]) -> list[np.ndarray] | None:
+    """The C fields of R serialized flat messages, a (R,) array each in its wire type (a bool as bool; absent
+    fields are 0); None if one is not flat.
 
     Messages are read a layout at a time: the first one left is walked in Python, then every message of
     its size with the same key bytes at the same offsets (and one-byte bools) is read with that layout as
-    a numpy structured array, its columns written at once.
+    a numpy structured array, each field written straight into its column (memory traffic, not Python,
+    bounds this: no float64 table between).
     """
-    table = np.zeros((len(columns), len(starts)), np.float64)
+    out = [np.zeros(len(starts), _column_dtype(dtype)) for _, dtype in sorted(columns.values())]
     todo = np.flatnonzero(sizes)  # empty messages keep their zeros
     while todo.size:
         start, size = int(starts[todo[0]]), int(sizes[todo[0]])
@@ -241,17 +256,16 @@ def _flat_table(buf: np.ndarray, starts: np.ndarray, sizes: np.ndarray,
         if not same.all():
             fields = fields[same]
         rows = todo[picked]
-        # Column by column, all of a layout's messages at once (at once in place where they are all of them).
-        target = slice(None) if len(rows) == len(starts) else rows
+        target = slice(None) if len(rows) == len(starts) else rows  # in place where they are all of them
         for _, column, _ in layout:
-            table[column, target] = fields[f"v{column}"]
+            out[column][target] = fields[f"v{column}"]
         todo = todo[~picked]
-    return table
+    return out
 
 
-def state_table(data: bytes, num_tracks: int, num_steps: int) -> np.ndarray | None:
-    """`decode._state_rows` read from the serialized tracks of the Scenario ``data``, field first: (10, N, S);
-    None if they are not laid out as checked here."""
+def state_table(data: bytes, num_tracks: int, num_steps: int) -> list[np.ndarray] | None:
+    """`decode._state_columns` read from the serialized tracks of the Scenario ``data``: an (N, S) array per
+    `STATE_FIELDS` field; None if they are not laid out as checked here."""
     spans = _entry_spans(data, _TRACKS_KEY, num_tracks)
     if spans is None:
         return None
@@ -274,8 +288,8 @@ def state_table(data: bytes, num_tracks: int, num_steps: int) -> np.ndarray | No
             or (buf[length_at] >= 0x80).any()):
         return None
     length_at = length_at.T.ravel()
-    table = _flat_table(buf, length_at + 1, buf[length_at].astype(np.int64), _STATE_COLUMNS)
-    return None if table is None else table.reshape(len(STATE_FIELDS), num_tracks, num_steps)
+    columns = _flat_columns(buf, length_at + 1, buf[length_at].astype(np.int64), _STATE_COLUMNS)
+    return None if columns is None else [column.reshape(num_tracks, num_steps) for column in columns]
 
 
 def _point_entries(entries: np.ndarray, keys: np.ndarray | int) -> np.ndarray:
@@ -361,7 +375,7 @@ def _segments(rows: np.ndarray) -> list[BoundarySegment] | None:
     if (not (rows[:, ::2] == _SEGMENT_KEYS).all() or not np.isin(rows[:, 7], _ROAD_LINE_TYPES).all()
             or not _int32(values[:, :2])):
         return None
-    return build(BoundarySegment, *values.T.tolist())
+    return build_tuples(BoundarySegment, *values.T.tolist())
 
 
 def _link_messages(neighbors: Sequence[bytes],
@@ -391,7 +405,8 @@ def _link_messages(neighbors: Sequence[bytes],
         return None
     inner = len(rows) - len(heads)
     segment_counts = (np.diff(np.append(heads, len(rows))) - 1).tolist()
-    return build(LaneNeighbor, *head_values.T.tolist(), _split(segments[:inner], segment_counts)), segments[inner:]
+    neighbors = build_tuples(LaneNeighbor, *head_values.T.tolist(), _split(segments[:inner], segment_counts))
+    return neighbors, segments[inner:]
 
 
 # Lanes are read in one parse of their payloads concatenated (a message's repeated fields are appended), each
