@@ -14,7 +14,7 @@ import re
 from collections import deque
 from collections.abc import Sequence
 from dataclasses import fields
-from itertools import accumulate, repeat
+from itertools import accumulate, compress, repeat
 from operator import attrgetter
 from typing import TypeVar
 
@@ -378,18 +378,19 @@ def _segments(rows: np.ndarray) -> list[BoundarySegment] | None:
     return build_tuples(BoundarySegment, *values.T.tolist())
 
 
-def _link_messages(neighbors: Sequence[bytes],
-                   boundaries: Sequence[bytes]) -> tuple[list[LaneNeighbor], list[BoundarySegment]] | None:
-    """A LaneNeighbor per serialized neighbour and a BoundarySegment per serialized boundary, their varints
-    read in one go; None unless each, and each boundary of a neighbour, is fully set."""
-    tokens = _varints([*neighbors, *boundaries])
+def _link_messages(messages: Sequence[bytes], num_neighbors: int) -> list[LaneNeighbor | BoundarySegment] | None:
+    """A LaneNeighbor for each of the first ``num_neighbors`` serialized messages, then a BoundarySegment for
+    each of the rest, their varints read in one go; None unless each, and each boundary of a neighbour, is
+    fully set."""
+    tokens = _varints(messages)
     if tokens is None:
         return None
     values, firsts = tokens
-    split = int(firsts[len(neighbors)]) if boundaries else len(values)
-    heads, own = firsts[:len(neighbors)], values[split:]
-    if (split % 10 or (heads % 10).any() or len(own) != 8 * len(boundaries)
-            or (firsts[len(neighbors):] - split != 8 * np.arange(len(boundaries))).any()):
+    boundaries = len(messages) - num_neighbors
+    split = int(firsts[num_neighbors]) if boundaries else len(values)
+    heads, own = firsts[:num_neighbors], values[split:]
+    if (split % 10 or (heads % 10).any() or len(own) != 8 * boundaries
+            or (firsts[num_neighbors:] - split != 8 * np.arange(boundaries)).any()):
         return None
     rows, heads = values[:split].reshape(-1, 10), heads // 10
     nested = np.ones(len(rows), bool)
@@ -406,7 +407,7 @@ def _link_messages(neighbors: Sequence[bytes],
     inner = len(rows) - len(heads)
     segment_counts = (np.diff(np.append(heads, len(rows))) - 1).tolist()
     neighbors = build_tuples(LaneNeighbor, *head_values.T.tolist(), _split(segments[:inner], segment_counts))
-    return neighbors, segments[inner:]
+    return neighbors + segments[inner:]
 
 
 # Lanes are read in one parse of their payloads concatenated (a message's repeated fields are appended), each
@@ -432,27 +433,30 @@ _LANE_END = _lane_end()
 def lane_tails(blobs: Sequence[bytes]) -> tuple[list[tuple], list[tuple], list[tuple] | None] | None:
     """(entry_lanes, exit_lanes, `decode._lane_links`) of each serialized lane, the links None unless all of them
     are fully set; None where the end marks do not part the lanes (one is among a lane's own)."""
+    lanes = len(blobs)
     view = VIEWS["LaneTail"].FromString(_LANE_END.join([*blobs, b""]))
-    entry_lanes, exit_lanes, *links = map(list, _LANE_TAIL(view))
+    entry_lanes, exit_lanes, *links = _LANE_TAIL(view)
     refs = []
     for values in (entry_lanes, exit_lanes):
+        values = tuple(values)
         marks = np.flatnonzero(np.fromiter(values, np.int64, len(values)) == _LANE_END_ID).tolist()
-        if len(marks) != len(blobs):
+        if len(marks) != lanes:
             return None
-        refs.append(list(map(tuple(values).__getitem__, map(slice, [0, *(m + 1 for m in marks)], marks))))
-    counts = []
-    for values in links:
-        marks = np.flatnonzero(np.fromiter(map(len, values), np.int64, len(values)) == 0)
-        if len(marks) != len(blobs):
-            return None
-        counts.append((np.diff(marks, prepend=-1) - 1).tolist())
-    links = [[link for link in values if link] for values in links]
-    read = _link_messages(links[0] + links[1], links[2] + links[3])
+        refs.append(list(map(values.__getitem__, map(slice, [0, *(m + 1 for m in marks)], marks))))
+    # The four link fields one after another, each lane's entries of a field closed by an empty one.
+    entries = [*links[0], *links[1], *links[2], *links[3]]
+    sizes = np.fromiter(map(len, entries), np.int64, len(entries))
+    marks = np.flatnonzero(sizes == 0)
+    if len(marks) != 4 * lanes or (marks[lanes - 1::lanes] != np.cumsum(list(map(len, links))) - 1).any():
+        return None
+    counts = np.diff(marks, prepend=-1) - 1  # (4 L,) entries of each field of each lane
+    kept = list(compress(entries, sizes))
+    read = _link_messages(kept, int(counts[:2 * lanes].sum()))
     if read is None:
         return (*refs, None)
-    neighbors, segments = read
-    return (*refs, list(zip(_split(neighbors, counts[0]), _split(neighbors[len(links[0]):], counts[1]),
-                            _split(segments, counts[2]), _split(segments[len(links[2]):], counts[3]), strict=True)))
+    parts = _split(read, counts.tolist())
+    return (*refs, list(zip(parts[:lanes], parts[lanes:2 * lanes], parts[2 * lanes:3 * lanes], parts[3 * lanes:],
+                            strict=True)))
 
 
 # A fully set lane state is its lane's key and varint, then this tail: the state's key and one byte,
