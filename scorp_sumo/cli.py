@@ -135,6 +135,12 @@ def _add_generate(sub: argparse._SubParsersAction, text: str) -> None:
     add_generate_parser(sub, text)
 
 
+def _add_evaluate(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.evaluate.run import add_evaluate_parser
+
+    add_evaluate_parser(sub, text)
+
+
 # name → (one line for `scorp --help`, what builds its parser; the heavy imports happen in there).
 SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], None]]] = {
     "inspect": ("summarise the scenarios of WOMD TFRecord files", _add_inspect),
@@ -142,6 +148,7 @@ SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], No
     "pretrain": ("imitation pre-training of the diffusion planner", _add_pretrain),
     "generate": ("record demonstrations from plain SUMO scenarios as scenario bundles", _add_generate),
     "train": ("post-train a planner online with VG-GRPO in the SUMO closed loop", _add_train),
+    "evaluate": ("closed-loop tables of planners and baselines on scenario sets", _add_evaluate),
 }
 
 

@@ -1,8 +1,10 @@
 """One closed-loop episode: a driver moves the CAVs, SUMO the rest, scored with the paper's metrics.
 
 Drivers: ``planner`` (one plan per second, its first T_a steps executed), ``cv`` (constant velocity from
-the current state) and ``log`` (the recorded poses: the reference of ADE, or SUMO's own continuation for a
-.sumocfg). The CAVs are the scenario's roles (SDC and tracks_to_predict for a converted bundle).
+the current state), ``log`` (the recorded poses: the reference of ADE; bundles only) and ``sumo`` (SUMO's
+own driver model takes the CAVs over). The CAVs are chosen by the simulation's `SimConfig` (roles: the SDC
+and tracks_to_predict of a converted bundle); the ADE reference is the log, or for a plain .sumocfg SUMO's
+own continuation of the start.
 """
 
 from __future__ import annotations
@@ -13,58 +15,108 @@ import numpy as np
 import torch
 
 from converters.geometry.drivable import drivable_area
-from scorp_sumo.metrics import OffroadMap, episode_metrics
+from scorp_sumo.metrics import EpisodeMetrics, OffroadMap, episode_metrics
 from scorp_sumo.planner import Planner
+from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import build_context, cav_plans
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import stack_snapshots
 from scorp_sumo.train.data import scene_config
 
-DRIVERS = ("planner", "cv", "log")
+DRIVERS = ("planner", "cv", "log", "sumo")
+
+# Per process: what an episode needs of a scenario's network beside the simulation (built once a network).
+_NETWORK_CACHE: dict[tuple[str, str], OffroadMap | RoadMap] = {}
+
+
+def _cached(sim: CoSim, what: str, build):
+    key = (str(sim.source.net), what)
+    if key not in _NETWORK_CACHE:
+        if len(_NETWORK_CACHE) > 64:  # a long evaluation over many networks: keep the memory bounded
+            _NETWORK_CACHE.clear()
+        _NETWORK_CACHE[key] = build()
+    return _NETWORK_CACHE[key]
+
+
+def constant_velocity_plan(current: np.ndarray, steps: int, dt: float) -> np.ndarray:
+    """(A, 4) x, y, heading, speed → (A, steps, 4): straight on at the current speed."""
+    t = np.arange(1, steps + 1) * dt  # (T,)
+    plan = np.repeat(current[:, None], steps, 1)  # (A, T, 4)
+    direction = np.stack([np.cos(current[:, 2]), np.sin(current[:, 2])], -1)  # (A, 2)
+    plan[..., :2] += current[:, None, 3, None] * t[None, :, None] * direction[:, None]
+    return plan
+
+
+def log_plan(current: np.ndarray, ref: np.ndarray, ref_valid: np.ndarray, k: int, steps: int, dt: float) -> np.ndarray:
+    """The logged poses ref (A, T, 3) from episode step k on (current pose where the log has none), with the
+    logged speed, → (A, steps, 4)."""
+    plan = np.repeat(current[:, None], steps, 1)  # (A, steps, 4)
+    span = min(steps, ref.shape[1] - k)
+    ok = ref_valid[:, k:k + span, None]
+    plan[:, :span, :3] = np.where(ok, ref[:, k:k + span], plan[:, :span, :3])
+    path = np.concatenate([current[:, None, :2], plan[:, :span, :2]], 1)  # (A, span + 1, 2)
+    plan[:, :span, 3] = np.linalg.norm(np.diff(path, axis=1), axis=-1) / dt
+    return plan
+
+
+def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
+                  replan_every: int | None = None) -> EpisodeMetrics:
+    """One episode of ``sim`` (reset here with ``seed``, which also seeds the planner's sampling) with the
+    CAVs driven by ``driver``, which decides anew every ``replan_every`` steps (default: the planner's T_a,
+    10 without a planner; at most T_a for the planner driver, which executes that much of each plan)."""
+    if driver not in DRIVERS:
+        raise ValueError(f"driver must be one of {DRIVERS}, got {driver!r}")
+    if driver == "planner" and planner is None:
+        raise ValueError("the planner driver needs a planner")
+    if driver == "planner" and (replan_every or 0) > planner.config.exec_steps:
+        raise ValueError(f"replanning every {replan_every} steps: the planner executes {planner.config.exec_steps}")
+    if driver == "log" and sim.source.bundle is None:
+        raise ValueError(f"{sim.source.name}: a plain .sumocfg has no log to replay")
+    config, dt = sim.config, sim.config.step_length
+    snap = sim.reset(seed)
+    road = _cached(sim, "offroad", lambda: OffroadMap.build(drivable_area(sim.net)))
+    a = len(sim.cav_ids)
+    ref, ref_valid = sim.reference
+    every = replan_every or (planner.config.exec_steps if planner is not None else 10)
+    if planner is not None and driver == "planner":
+        cfg = planner.config
+        scene = scene_config(cfg)
+        roadmap = sim.roadmap if config.polyline_points == cfg.num_points else _cached(
+            sim, f"roadmap{cfg.num_points}", lambda: RoadMap.from_net(sim.net, width=cfg.num_points))
+        generator = torch.Generator().manual_seed(seed)
+    if driver == "sumo":
+        sim.hand_back_cavs()
+    snaps = [snap]
+    while len(snaps) <= config.episode_steps:
+        steps = min(every, config.episode_steps + 1 - len(snaps))
+        current = snap.agents.state[:a]  # (A, 4)
+        if driver == "sumo":
+            plan = None
+        elif driver == "cv":
+            plan = constant_velocity_plan(current, steps, dt)
+        elif driver == "log":
+            plan = log_plan(current, ref, ref_valid, len(snaps) - 1, steps, dt)
+        else:
+            ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
+            out = planner.plan(ctx, generator=generator)
+            plan = cav_plans(out.states[0], ctx.frame[0], chosen, current, cfg.exec_steps)[0][:, :steps]  # (A, T, 4)
+        snaps += sim.execute(plan, steps)
+        snap = snaps[-1]
+    s = len(snaps)
+    ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
+    ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
+    ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)
+    return episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok)
 
 
 def closed_loop_episode(planner: Planner, scenario: str | Path, seed: int, background: str = SimConfig.background,
                         driver: str = "planner", episode_seconds: float = 8.0) -> dict[str, float]:
-    """The metrics (`scorp_sumo.metrics.episode_metrics`: CR, OR, AS, ADE, Kin, ...) of one episode of
-    ``scenario`` (a bundle folder or .sumocfg) with the CAVs driven by ``driver``; ``seed`` seeds SUMO and
-    the planner's sampling."""
+    """The metrics (`scorp_sumo.metrics.episode_metrics`: CR, OR, AS, ADE, Kin) of one episode of ``scenario``
+    (a bundle folder or .sumocfg) with the CAVs (roles, at most the planner's N_a) driven by ``driver``."""
     if driver not in DRIVERS:
         raise ValueError(f"closed_loop_episode: driver must be one of {DRIVERS}, got {driver!r}")
     cfg = planner.config
     config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=episode_seconds,
                        polyline_points=cfg.num_points, background=background)
-    scene = scene_config(cfg)
     with CoSim(ScenarioSource.open(scenario), config) as sim:
-        snap = sim.reset(seed)
-        roadmap = sim.roadmap
-        road = OffroadMap.build(drivable_area(sim.net))
-        a = len(sim.cav_ids)
-        ref, ref_valid = sim.reference
-        snaps = [snap]
-        generator = torch.Generator().manual_seed(seed)
-        t = np.arange(1, cfg.exec_steps + 1) * cfg.dt  # (T_a,)
-        while len(snaps) <= config.episode_steps:
-            current = snap.agents.state[:a]  # (A, 4)
-            plan = np.repeat(current[:, None], cfg.exec_steps, 1)  # (A, T_a, 4)
-            k = len(snaps) - 1
-            if driver == "cv":
-                step = current[:, None, 3, None] * t[None, :, None]  # (A, T_a, 1)
-                plan[..., :2] += step * np.stack([np.cos(current[:, 2]), np.sin(current[:, 2])], -1)[:, None]
-            elif driver == "log":
-                span = min(cfg.exec_steps, ref.shape[1] - k)
-                ok = ref_valid[:, k:k + span, None]
-                plan[:, :span, :3] = np.where(ok, ref[:, k:k + span], plan[:, :span, :3])
-                path = np.concatenate([current[:, None, :2], plan[:, :span, :2]], 1)  # (A, span + 1, 2)
-                plan[:, :span, 3] = np.linalg.norm(np.diff(path, axis=1), axis=-1) / cfg.dt  # the logged speed
-            else:
-                ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
-                out = planner.plan(ctx, generator=generator)
-                plan = cav_plans(out.states[0], ctx.frame[0], chosen, current, cfg.exec_steps)[0]  # (A, T_a, 4)
-            steps = min(cfg.exec_steps, config.episode_steps + 1 - len(snaps))
-            snaps += sim.execute(plan[:, :steps])
-            snap = snaps[-1]
-    s = len(snaps)
-    ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
-    ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
-    ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)
-    return episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok).values
+        return drive_episode(sim, driver, planner, seed).values

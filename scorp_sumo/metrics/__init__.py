@@ -1,6 +1,14 @@
 """Rewards and closed-loop metrics computed from SUMO state arrays (definitions: docs/metrics.md)."""
 
-from scorp_sumo.metrics.episode import METRICS, EpisodeMetrics, aggregate, episode_metrics, format_aggregate
+from scorp_sumo.metrics.episode import (
+    METRICS,
+    UNITS,
+    EpisodeMetrics,
+    aggregate,
+    episode_metrics,
+    format_aggregate,
+    pooled,
+)
 from scorp_sumo.metrics.geometry import OffroadMap, box_overlap, cross_overlap, overlaps_any, pairwise_overlap
 from scorp_sumo.metrics.motion import (
     KinematicsConfig,
@@ -14,8 +22,8 @@ from scorp_sumo.metrics.motion import (
 from scorp_sumo.metrics.reward import TERMS, Reward, RewardConfig, fast_planning_reward, planning_reward
 
 __all__ = [
-    "METRICS", "TERMS", "EpisodeMetrics", "KinematicsConfig", "OffroadMap", "Reward", "RewardConfig", "Routes",
+    "METRICS", "TERMS", "UNITS", "EpisodeMetrics", "KinematicsConfig", "OffroadMap", "Reward", "RewardConfig", "Routes",
     "aggregate", "box_overlap", "constant_velocity", "cross_overlap", "episode_metrics", "fast_planning_reward",
     "format_aggregate", "infeasible_steps", "kinematics", "overlaps_any", "pairwise_overlap", "planning_reward",
-    "progress_steps", "wrap_angle",
+    "pooled", "progress_steps", "wrap_angle",
 ]

@@ -17,11 +17,13 @@ from scorp_sumo.metrics.motion import KinematicsConfig, infeasible_steps
 
 METRICS = ("CR", "OR", "AS", "ADE", "Kin")
 UNITS = {"CR": "%", "OR": "%", "AS": "m/s", "ADE": "m", "Kin": "%"}
+_PERCENT = {name for name, unit in UNITS.items() if unit == "%"}
 
 
 @dataclass(frozen=True)
 class EpisodeMetrics:
     values: dict[str, float]  # METRICS → value (NaN where no agent/step qualifies)
+    counts: dict[str, tuple[float, int]]  # METRICS → (numerator, denominator) of the value: see `pooled`
     first_collision: np.ndarray  # (A,) first counted collision step, -1 if none
     first_offroad: np.ndarray  # (A,) first counted off-road step, -1 if none
     counted: np.ndarray  # (A,) bool: controlled agents with at least one valid step
@@ -80,12 +82,31 @@ def episode_metrics(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     states = np.concatenate([ctrl_boxes[..., :3], ctrl_speed[..., None]], axis=-1)  # (A, S, 4)
     bad = infeasible_steps(states, ctrl_valid, kin)  # (A, S-1)
     steps = int((ctrl_valid[:, 1:] & ctrl_valid[:, :-1]).sum())
-    values = {
-        "CR": _percent(collision.any(axis=-1).sum(), n), "OR": or_,
-        "AS": float(speed.mean()) if speed.size else math.nan, "ADE": float(err.mean()) if err.size else math.nan,
-        "Kin": _percent(bad.sum(), steps),
+    counts = {
+        "CR": (float(collision.any(axis=-1).sum()), n),
+        "OR": (float(off.any(axis=-1).sum()), n) if road is not None else (math.nan, 0),
+        "AS": (float(speed.sum()), int(speed.size)), "ADE": (float(err.sum()), int(err.size)),
+        "Kin": (float(bad.sum()), steps),
     }
-    return EpisodeMetrics(values, first_collision, first_offroad, counted)
+    values = {
+        "CR": _percent(*counts["CR"]), "OR": or_,
+        "AS": float(speed.mean()) if speed.size else math.nan, "ADE": float(err.mean()) if err.size else math.nan,
+        "Kin": _percent(*counts["Kin"]),
+    }
+    return EpisodeMetrics(values, counts, first_collision, first_offroad, counted)
+
+
+def pooled(counts: Iterable[dict[str, tuple[float, int]]]) -> dict[str, float]:
+    """METRICS over several episodes taken as one: the agents (CR, OR), steps (AS, ADE) and step pairs (Kin)
+    of all of them in one numerator and denominator, so an episode with more CAVs weighs more (a mean of
+    per-episode percentages would not count agents). NaN where nothing qualifies."""
+    rows = list(counts)
+    out = {}
+    for name in METRICS:
+        num = sum(row[name][0] for row in rows if row[name][1])
+        den = sum(row[name][1] for row in rows)
+        out[name] = (100.0 if name in _PERCENT else 1.0) * num / den if den else math.nan
+    return out
 
 
 def aggregate(episodes: Iterable[dict[str, float]]) -> dict[str, tuple[float, float]]:

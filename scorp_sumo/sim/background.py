@@ -142,11 +142,22 @@ class LogGuidance:
         if self.mode == "replay":
             libsumo.vehicle.remove(vid)
             return
-        if vid in self._seen:  # SUMO's own driver from here on
-            libsumo.vehicle.setSpeed(vid, -1)
-            libsumo.vehicle.setSpeedFactor(vid, self._factor[vid])
-            libsumo.vehicle.setSpeedMode(vid, _DEFAULT_SPEED_MODE)
-            libsumo.vehicle.setLaneChangeMode(vid, _DEFAULT_LANE_MODE)
+        if vid in self._seen:
+            self.restore_driver(vid)
+
+    def restore_driver(self, vid: str) -> None:
+        """SUMO's own driver for ``vid`` from here on: its speed, speed factor, car-following parameters and
+        speed and lane-change modes as before any guidance (a vehicle's log ended, or a CAV handed back)."""
+        veh, vtype = libsumo.vehicle, libsumo.vehicletype
+        kind = veh.getTypeID(vid)
+        veh.setSpeed(vid, -1)
+        if vid in self._factor:
+            veh.setSpeedFactor(vid, self._factor[vid])
+        veh.setTau(vid, vtype.getTau(kind))
+        veh.setAccel(vid, vtype.getAccel(kind))
+        veh.setDecel(vid, vtype.getDecel(kind))
+        veh.setSpeedMode(vid, _DEFAULT_SPEED_MODE)
+        veh.setLaneChangeMode(vid, _DEFAULT_LANE_MODE)
 
 
 def _junction_foes(bundle: Bundle, net: sumolib.net.Net, routed_rows: np.ndarray, replayed: tuple[str, ...]

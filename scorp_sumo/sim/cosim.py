@@ -470,6 +470,16 @@ class CoSim:
             self._size(vid)
         self._cav_length = np.array([self._sizes[v][0] for v in self.cav_ids])
 
+    def hand_back_cavs(self) -> None:
+        """SUMO's own driver model drives the CAVs from now on (the `sumo` baseline of an evaluation): its speed
+        and lane-change logic back on, its speed its own; step with `execute(None, steps)`. Until the next
+        `reset`, which hands them to the planner again."""
+        self._require_running()
+        with self._sumo("SUMO error while handing the CAVs back"):
+            for vid in self.cav_ids:
+                if vid not in self._lost:
+                    self._background.restore_driver(vid)
+
     def cav_vehicle_classes(self) -> tuple[str, ...]:
         """The SUMO vehicle classes among the CAVs (what their drivable area is made of), sorted."""
         with self._sumo("SUMO error while reading the CAVs"):
@@ -577,14 +587,19 @@ class CoSim:
             self._lose(self.cav_ids[a], f"left the network at t={self.time:.1f} s: planned {d:.0f} m from the "
                                         f"nearest lane (match threshold {threshold:g} m)")
 
-    def execute(self, cav_states: np.ndarray) -> list[Snapshot]:
-        """Follow planned CAV states (A, T, 4) for T steps; the snapshot after each step."""
+    def execute(self, cav_states: np.ndarray | None, steps: int | None = None) -> list[Snapshot]:
+        """Follow planned CAV states (A, T, 4) for T steps, or with None let SUMO move the CAVs for ``steps``
+        steps (see `hand_back_cavs`); the snapshot after each step."""
         self._require_running()
-        cav_states = np.asarray(cav_states, np.float64)
+        if cav_states is not None:
+            cav_states = np.asarray(cav_states, np.float64)
+            steps = cav_states.shape[1]
+        elif steps is None:
+            raise ValueError("execute: without planned states, say how many steps")
         reads, extras = [], []
         with self._sumo("SUMO error"):
-            for t in range(cav_states.shape[1]):
-                self._advance(cav_states[:, t])
+            for t in range(steps):
+                self._advance(None if cav_states is None else cav_states[:, t])
                 reads.append(self._read())
                 extras.append((self.time, self._lights(), self._collisions))
         return self._snapshots(reads, extras)
@@ -653,9 +668,7 @@ class CoSim:
         """SUMO's own continuation of the start state (SUMO drives the CAVs too), in a forked copy."""
 
         def continuation(_: int) -> tuple[np.ndarray, np.ndarray, str]:
-            for vid in self.cav_ids:
-                libsumo.vehicle.setSpeedMode(vid, 31)
-                libsumo.vehicle.setLaneChangeMode(vid, 1621)
+            self.hand_back_cavs()
             out = np.zeros((len(self.cav_ids), self.config.episode_steps, 4))
             valid = np.zeros(out.shape[:2], bool)
             try:
