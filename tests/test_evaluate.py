@@ -56,11 +56,12 @@ def queue_scenario(folder: Path) -> Path:
     return folder / "q.sumocfg"
 
 
-def _evaluate(out: Path, planners: tuple[str, ...], scenarios: tuple[str, ...], **sim: object) -> dict:
+def _evaluate(out: Path, planners: tuple[str, ...], scenarios: tuple[str, ...], workers: int = 1,
+              **sim: object) -> dict:
     from scorp_sumo.evaluate.run import EvaluateConfig, evaluate
     from scorp_sumo.sim.cosim import SimConfig
 
-    config = EvaluateConfig(planner=planners, scenarios=scenarios, out=str(out), seeds=2)
+    config = EvaluateConfig(planner=planners, scenarios=scenarios, out=str(out), seeds=2, workers=workers)
     return evaluate(config, SimConfig(**{"episode_seconds": 3.0, **sim}), progress=False)
 
 
@@ -70,7 +71,7 @@ def test_evaluate_tables_repeat_exactly_and_rank_the_obvious_cases(four_way_bund
     small = str(ROOT / "networks/checkpoints/small.pt")
     scenarios = (str(four_way_bundle), str(ROOT / "networks/sumo/intersection/intersection.sumocfg"))
     first = _evaluate(tmp_path / "a", ("log", "sumo", "cv", small), scenarios)
-    _evaluate(tmp_path / "b", ("log", "sumo", "cv", small), scenarios)
+    _evaluate(tmp_path / "b", ("log", "sumo", "cv", small), scenarios, workers=2)  # whatever the worker count
     for name in ("table.md", "results.csv", "results.json"):
         assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
     rows = {(r["planner"], r["scenario"], r["seed"]): r for r in first["episodes"]}

@@ -1,0 +1,36 @@
+"""The paper reproduction scripts at a tiny scale: each runs its whole pipeline and writes its table."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = ["--seeds", "1", "--episode-seconds", "2", "--iterations", "1", "--episodes", "1", "--candidates", "2",
+        "--pretrain-steps", "3", "--train", str(ROOT / "networks/sumo/merge/merge.sumocfg")]
+
+
+@pytest.mark.parametrize(("script", "rows"), [
+    ("paper_benchmark.py", ["log", "sumo", "cv", "pretrained", "vggrpo"]),
+    ("paper_adaln_ablation.py", ["cv", "adaln-zero", "no-adaln"]),
+    ("paper_gate_ablation.py", ["pretrained", "gate-none", "gate-0.03-0.06"]),
+])
+def test_paper_script_runs_its_pipeline(script: str, rows: list[str], tmp_path: Path) -> None:
+    extra = ["--gates", "none", "0.03,0.06"] if script == "paper_gate_ablation.py" else []
+    done = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "--work", str(tmp_path), *TINY, *extra],
+                          capture_output=True, text=True, timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"},
+                          cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-2000:]
+    results = json.loads((tmp_path / "table" / "results.json").read_text())
+    assert [row["planner"] for row in results["summary"]] == rows
+    run = [r for r in results["episodes"] if r["status"] != "skipped"]
+    assert run and all(r["status"] == "ok" for r in run), results["notes"]
+    # Evaluation on the converted WOMD records: networks no stage trained on.
+    assert all("eval-bundles" in r["scenario"] for r in results["episodes"])
+    for name in rows:
+        assert f"| {name} |" in done.stdout
