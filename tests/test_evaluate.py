@@ -160,3 +160,23 @@ def test_pooled_metrics_weigh_episodes_by_their_agents_and_steps() -> None:
     (summary,) = summarise(rows, ["p"], [0, 1])
     assert summary["metrics"]["CR"] == pytest.approx((12.5, math.sqrt(2 * 12.5**2)))  # seeds 25 % and 0 %
     assert summary["episodes"] == {"ok": 2, "failed": 1, "skipped": 0}
+
+
+def test_on_the_bundled_scenarios_constant_velocity_fails_more_than_sumo(four_way_bundle: Path, tmp_path: Path) -> None:
+    results = _evaluate(tmp_path / "out", ("sumo", "cv"), (str(ROOT / "networks/sumo"), str(four_way_bundle)),
+                        episode_seconds=8.0)
+    by = {row["planner"]: row["metrics"] for row in results["summary"]}
+    assert {r["status"] for r in results["episodes"]} == {"ok"}
+    assert by["cv"]["CR"][0] >= by["sumo"]["CR"][0] and by["cv"]["OR"][0] > by["sumo"]["OR"][0] + 5.0
+
+
+def test_an_episode_that_fails_is_a_row_with_its_reason_and_the_others_go_on(four_way_bundle: Path,
+                                                                              tmp_path: Path) -> None:
+    sumocfg = queue_scenario(tmp_path / "queue")  # by t = 1500 s every vehicle has left: nothing to control
+    results = _evaluate(tmp_path / "out", ("cv",), (str(sumocfg), str(four_way_bundle)), start_time=1500.0)
+    status = {(r["scenario"], r["seed"]): r["status"] for r in results["episodes"]}
+    assert status == {(str(sumocfg), 0): "failed", (str(sumocfg), 1): "failed",
+                      (str(four_way_bundle), 0): "ok", (str(four_way_bundle), 1): "ok"}
+    table = (tmp_path / "out" / "table.md").read_text()
+    assert f"cv on {sumocfg} (seed 0): SimulationError: " in table and "no vehicle to control" in table
+    assert "| cv |" in table and "2 / 4" in table
