@@ -124,9 +124,15 @@ def _add_pretrain(sub: argparse._SubParsersAction, text: str) -> None:
 
 
 def _add_train(sub: argparse._SubParsersAction, text: str) -> None:
-    from scorp_sumo.posttrain.run import add_train_parser
+    from scorp_sumo.posttrain.methods import add_train_parser
 
     add_train_parser(sub, text)
+
+
+def _add_collect(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.posttrain.methods import add_collect_parser
+
+    add_collect_parser(sub, text)
 
 
 def _add_generate(sub: argparse._SubParsersAction, text: str) -> None:
@@ -141,14 +147,22 @@ def _add_evaluate(sub: argparse._SubParsersAction, text: str) -> None:
     add_evaluate_parser(sub, text)
 
 
+def _add_split(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.evaluate.split import add_split_parser
+
+    add_split_parser(sub, text)
+
+
 # name → (one line for `scorp --help`, what builds its parser; the heavy imports happen in there).
 SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], None]]] = {
     "inspect": ("summarise the scenarios of WOMD TFRecord files", _add_inspect),
     "convert": ("convert WOMD scenarios into SUMO scenario bundles", _add_convert),
     "pretrain": ("imitation pre-training of the diffusion planner", _add_pretrain),
     "generate": ("record demonstrations from plain SUMO scenarios as scenario bundles", _add_generate),
-    "train": ("post-train a planner online with VG-GRPO in the SUMO closed loop", _add_train),
+    "train": ("post-train a planner: VG-GRPO in the SUMO closed loop, SFT, DPO or offline RL", _add_train),
+    "collect": ("collect a rollout dataset of a planner in the closed loop (for DPO and offline RL)", _add_collect),
     "evaluate": ("closed-loop tables of planners and baselines on scenario sets", _add_evaluate),
+    "split": ("low / high / full scenario lists from a planner's closed-loop scores", _add_split),
 }
 
 

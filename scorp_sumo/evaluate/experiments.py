@@ -120,15 +120,18 @@ def initial_planner(args: argparse.Namespace, scale: Scale, work: Path) -> Path:
     return SHIPPED if scale.name == "small" else pretrained(scale, work / "pretrain")
 
 
-def posttrained(scale: Scale, init: Path, data: list[str], out: Path, gate: str = "0.03,0.06", seed: int = 0) -> Path:
-    """``init`` post-trained by `scorp train` (VG-GRPO) at this scale (OUT/last.pt), resumed where it stopped."""
-    from scorp_sumo.posttrain.run import PostTrainConfig, train
+def posttrained(scale: Scale, init: Path, data: list[str], out: Path, gate: str = "0.03,0.06", seed: int = 0,
+                method: str = "vggrpo", dataset: str = "") -> Path:
+    """``init`` post-trained by `scorp train --method` at this scale (OUT/last.pt), resumed where it stopped."""
+    from scorp_sumo.posttrain.methods import post_train
+    from scorp_sumo.posttrain.run import PostTrainConfig
 
-    config = PostTrainConfig(init=str(init), data=tuple(data), out=str(out), iterations=scale.iterations,
-                             episodes=scale.episodes, episode_seconds=scale.episode_seconds,
-                             candidates=scale.candidates, gate=gate, workers=scale.workers, seed=seed,
+    config = PostTrainConfig(init=str(init), data=tuple(data), out=str(out), method=method, dataset=dataset,
+                             iterations=scale.iterations, episodes=scale.episodes,
+                             episode_seconds=scale.episode_seconds, candidates=scale.candidates, gate=gate,
+                             workers=scale.workers, seed=seed, collect_episodes=scale.episodes * scale.iterations,
                              resume=(out / "last.pt").is_file())
-    train(config, quiet=True)
+    post_train(config, quiet=True)
     return out / "last.pt"
 
 

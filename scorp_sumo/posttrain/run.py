@@ -16,7 +16,6 @@ reference weights, the update's generator state and the iteration.
 
 from __future__ import annotations
 
-import argparse
 import copy
 import csv
 import dataclasses
@@ -32,9 +31,9 @@ from typing import Any
 import numpy as np
 import torch
 
-from scorp_sumo.config import add_config_arguments, config_from_args
 from scorp_sumo.dynamics import ControlNormalizer
-from scorp_sumo.planner import CheckpointError, Planner, PlannerConfig, load_checkpoint, save_checkpoint
+from scorp_sumo.evaluate.scenarios import resolve_scenarios
+from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
 from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
 from scorp_sumo.posttrain.update import LIKELIHOODS, update_epoch
@@ -44,6 +43,7 @@ from scorp_sumo.sim.fork import available_cpus
 from scorp_sumo.sim.workers import InlinePool, Job, RayWorkerPool, WorkerPool
 from scorp_sumo.train.data import scene_config
 
+METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
            "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm",
@@ -57,8 +57,12 @@ class PostTrainConfig:
     init: str = field(default="networks/checkpoints/small.pt", metadata={"help": "pre-trained checkpoint"})
     data: tuple[str, ...] = field(default=(), metadata={"help": "scenario bundle folders or .sumocfg files (repeat)"})
     out: str = field(default="runs/posttrain", metadata={"help": "run folder (last.pt, log.csv)"})
-    method: str = field(default="vggrpo", metadata={"help": "post-training method (vggrpo)"})
-    iterations: int = field(default=10, metadata={"help": "rollout-then-update iterations"})
+    method: str = field(default="vggrpo", metadata={
+        "help": "vggrpo (online, in the closed loop), sft (the pre-training loss on demonstrations: --data bundles, "
+                "or .sumocfg files whose demonstrations are generated first), dpo (best against worst candidate of "
+                "each group of a rollout dataset), offline-rl (advantage-weighted regression on a rollout dataset)"})
+    iterations: int = field(default=10, metadata={
+        "help": "vggrpo: rollout-then-update iterations; sft, dpo, offline-rl: epochs over their data"})
     episodes: int = field(default=2, metadata={"help": "closed-loop episodes per iteration"})
     episode_seconds: float = field(default=8.0, metadata={"help": "episode length (s)"})
     candidates: int = field(default=10, metadata={"help": "G, candidates per outer step"})
@@ -96,12 +100,26 @@ class PostTrainConfig:
     ray: bool = field(default=False, metadata={"help": "rollout workers as Ray actors (RAY_ADDRESS: a cluster)"})
     seed: int = field(default=0, metadata={"help": "seed of sampling and episodes"})
     resume: bool = field(default=False, metadata={"help": "continue from OUT/last.pt"})
+    dataset: str = field(default="", metadata={
+        "help": "dpo, offline-rl: the rollout dataset (scorp collect); empty: collect one into OUT/rollouts.pt "
+                "first, --collect-episodes episodes of --init on --data"})
+    collect_episodes: int = field(default=8, metadata={"help": "episodes of the rollout dataset collected first"})
+    dpo_beta: float = field(default=0.1, metadata={"help": "dpo: beta of the preference loss"})
+    dpo_transitions: int = field(default=4, metadata={
+        "help": "dpo: denoising transitions sampled per pair (the same for both chains) to estimate its likelihoods"})
+    awr_temperature: float = field(default=0.05, metadata={
+        "help": "offline-rl: tau of the weights exp(A / tau), A = reward - group mean (R_ENV is per step)"})
+    awr_max_weight: float = field(default=20.0, metadata={"help": "offline-rl: cap of the weights"})
+    demo_windows: int = field(default=40, metadata={
+        "help": "sft: demonstration windows generated from the --data .sumocfg files (scorp generate)"})
+    demo_steps_every: int = field(default=10, metadata={
+        "help": "sft: also imitate every n-th log step of a demonstration after its current one (0: that only)"})
 
     def __post_init__(self) -> None:
-        if self.method != "vggrpo":
-            raise ValueError(f"PostTrainConfig.method: only 'vggrpo' so far, got {self.method!r}")
+        if self.method not in METHODS:
+            raise ValueError(f"PostTrainConfig.method must be one of {METHODS}, got {self.method!r}")
         for name in ("iterations", "episodes", "candidates", "horizon_steps", "batch_size", "workers",
-                     "alarm_window"):
+                     "alarm_window", "collect_episodes", "dpo_transitions", "demo_windows"):
             if getattr(self, name) < 1:
                 raise ValueError(f"PostTrainConfig.{name} must be >= 1, got {getattr(self, name)}")
         if not self.kl_max > 0:
@@ -114,6 +132,8 @@ class PostTrainConfig:
             raise ValueError(f"PostTrainConfig.reward must be one of {REWARD_MODES}, got {self.reward!r}")
         if self.likelihood not in LIKELIHOODS:
             raise ValueError(f"PostTrainConfig.likelihood must be one of {LIKELIHOODS}, got {self.likelihood!r}")
+        if self.dpo_beta <= 0 or self.awr_temperature <= 0 or self.awr_max_weight <= 0 or self.demo_steps_every < 0:
+            raise ValueError("PostTrainConfig: dpo_beta, awr_temperature, awr_max_weight > 0, demo_steps_every >= 0")
         if self.agreement_every < 0:
             raise ValueError(f"PostTrainConfig.agreement_every must be >= 0, got {self.agreement_every}")
         self.gate_values()  # validates
@@ -201,6 +221,17 @@ class RolloutEpisode:
                 return EpisodeRollout(groups, steps)
 
 
+def training_scenarios(config: PostTrainConfig) -> list[str]:
+    """--data resolved (folders, list files from scorp split), each opened here: a bad one fails before RUN is
+    written."""
+    if not config.data:
+        raise ValueError("scorp train: --data names no scenario")
+    scenarios = [str(p) for p in resolve_scenarios(config.data)]
+    for path in scenarios:
+        ScenarioSource.open(path)
+    return scenarios
+
+
 def open_pool(config: PostTrainConfig, sim: SimConfig) -> InlinePool | WorkerPool | RayWorkerPool:
     if config.ray:
         return RayWorkerPool(config.workers, sim)
@@ -226,11 +257,11 @@ def _progress(text: str) -> None:
 
 
 def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]]:
-    """Run post-training to ``config.iterations``; returns this call's log rows."""
-    if not config.data:
-        raise ValueError("scorp train: --data names no scenario")
-    for path in config.data:  # a bad scenario fails here, before RUN is written
-        ScenarioSource.open(path)
+    """Run VG-GRPO post-training to ``config.iterations``; returns this call's log rows (every method:
+    `scorp_sumo.posttrain.methods.post_train`)."""
+    if config.method != "vggrpo":
+        raise ValueError(f"posttrain.run.train runs vggrpo; {config.method} runs in posttrain.methods.post_train")
+    scenarios = training_scenarios(config)
     out = Path(config.out)
     last = out / "last.pt"
     planner = Planner.from_checkpoint(config.init)
@@ -271,7 +302,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             episode = RolloutEpisode({"config": cfg.to_dict(), "normalizer": planner.normalizer.to_dict(),
                                       "model": planner.model.state_dict()}, env_config, config,
                                      threads=share if pooled else 0)
-            jobs = [Job(config.data[(iteration * config.episodes + e) % len(config.data)],
+            jobs = [Job(scenarios[(iteration * config.episodes + e) % len(scenarios)],
                         episode_seed(config.seed, iteration, e), (("episode", e),)) for e in range(config.episodes)]
             results = []
             for result in pool.run(episode, jobs):
@@ -336,23 +367,3 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
     if board is not None:
         board.close()
     return rows
-
-
-def _cmd_train(args: argparse.Namespace) -> int:
-    config = config_from_args(PostTrainConfig, args)
-    try:
-        rows = train(config)
-    except (CheckpointError, ValueError, RuntimeError) as err:
-        print(f"scorp train: error: {err}", file=sys.stderr)
-        return 1
-    print(f"post-trained {len(rows)} iterations -> {Path(config.out) / 'last.pt'}")
-    return 0
-
-
-def add_train_parser(sub: argparse._SubParsersAction, text: str) -> None:
-    p = sub.add_parser("train", help=text,
-                       description="Post-train a pre-trained planner online with VG-GRPO in the SUMO closed loop "
-                                   "(rollouts scored by SUMO branches, the background reacting); writes last.pt and "
-                                   "log.csv under --out; --resume continues exactly.")
-    add_config_arguments(p, PostTrainConfig)
-    p.set_defaults(func=_cmd_train)

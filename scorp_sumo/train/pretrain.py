@@ -147,7 +147,15 @@ def expert_controls(ctx: SceneContext, steps: int, dt: float) -> tuple[torch.Ten
 
 def pretrain_terms(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ctx: SceneContext,
                    generator: torch.Generator, rank: int = 0, world: int = 1) -> tuple[torch.Tensor, torch.Tensor]:
-    """Algorithm 1 on one batch: the summed masked loss and the count of valid (agent, step) elements.
+    """Algorithm 1 on one batch: the summed masked loss and the count of valid (agent, step) elements."""
+    total, count = pretrain_rows(model, core, diffusion, ctx, generator, rank, world)
+    return total.sum(), count.sum()
+
+
+def pretrain_rows(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ctx: SceneContext,
+                  generator: torch.Generator, rank: int = 0, world: int = 1) -> tuple[torch.Tensor, torch.Tensor]:
+    """Algorithm 1 on one batch, per scene: the summed masked loss (B,) and the count of valid (agent, step)
+    elements (B,) of each (weighted regressions weigh them: `scorp_sumo.posttrain.offline`).
 
     ``model`` is ``core`` or its DDP wrapper. ``ctx`` is slice ``rank`` of ``world`` equal slices of a
     global batch: the diffusion steps and noise are drawn for the whole global batch (``world`` × B
@@ -171,7 +179,7 @@ def pretrain_terms(model: nn.Module, core: PlannerModel, diffusion: Diffusion, c
     error = torch.cat([states[..., :2] - target[..., :2], wrap_angle(states[..., 2:3] - target[..., 2:3])], -1)
     loss = nn.functional.smooth_l1_loss(error, torch.zeros_like(error), reduction="none").sum(-1)  # (B, A, T)
     mask = (ctx.target_valid[:, :, :t] & ctx.agent_valid[..., None]).float()
-    return (loss * mask).sum(), mask.sum()
+    return (loss * mask).sum((1, 2)), mask.sum((1, 2))  # (B,), (B,)
 
 
 def pretrain_loss(model: nn.Module, core: PlannerModel, diffusion: Diffusion, ctx: SceneContext,
