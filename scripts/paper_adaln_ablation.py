@@ -11,28 +11,15 @@ its sessions). The paper's own figures are not part of this project.
 
 from __future__ import annotations
 
-import argparse
-
-from scorp_sumo.evaluate.experiments import (
-    ROOT,
-    add_scale_arguments,
-    eval_scenarios,
-    pretrained,
-    scale_from_args,
-    table,
-)
+from scorp_sumo.evaluate import experiments as ex
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_scale_arguments(parser)
-    args = parser.parse_args()
-    scale = scale_from_args(args)
-    work = args.work or ROOT / "runs" / f"paper-adaln-{scale.name}"
+    args, scale, work = ex.parse(__doc__, "adaln", pretrained=False)
     rows = {"cv": "cv"}
     for name, adaln in (("adaln-zero", True), ("no-adaln", False)):
-        rows[name] = str(pretrained(scale, work / name, adaln=adaln))
-    table(scale, rows, eval_scenarios(args, work), work / "table")
+        rows[name] = str(ex.pretrained(scale, work / name, adaln=adaln))
+    ex.table(scale, rows, ex.eval_scenarios(args, work), work / "table")
 
 
 if __name__ == "__main__":

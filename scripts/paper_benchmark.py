@@ -13,22 +13,15 @@ project: its table is the reference to hold ours against.
 
 from __future__ import annotations
 
-import argparse
-
 from scorp_sumo.evaluate import experiments as ex
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ex.add_scale_arguments(parser)
-    ex.add_pretrained_argument(parser)
-    args = parser.parse_args()
-    scale = ex.scale_from_args(args)
-    work = args.work or ex.ROOT / "runs" / f"paper-benchmark-{scale.name}"
+    args, scale, work = ex.parse(__doc__, "benchmark")
     init = ex.initial_planner(args, scale, work)
     tuned = ex.posttrained(scale, init, ex.train_scenarios(args), work / "vggrpo")
     ex.table(scale, {"log": "log", "sumo": "sumo", "cv": "cv", "pretrained": str(init), "vggrpo": str(tuned)},
-          ex.eval_scenarios(args, work), work / "table")
+             ex.eval_scenarios(args, work), work / "table")
 
 
 if __name__ == "__main__":

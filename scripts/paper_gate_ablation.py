@@ -16,15 +16,13 @@ import argparse
 from scorp_sumo.evaluate import experiments as ex
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ex.add_scale_arguments(parser)
-    ex.add_pretrained_argument(parser)
+def _gates(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--gates", nargs="+", default=["none", "0.03,0.06", "0.00,0.06", "0.03,0.09"],
                         help="gate settings, a table row each (none: plain GRPO)")
-    args = parser.parse_args()
-    scale = ex.scale_from_args(args)
-    work = args.work or ex.ROOT / "runs" / f"paper-gates-{scale.name}"
+
+
+def main() -> None:
+    args, scale, work = ex.parse(__doc__, "gates", more=_gates)
     init = ex.initial_planner(args, scale, work)
     rows = {"pretrained": str(init)}
     for gate in args.gates:

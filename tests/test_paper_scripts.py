@@ -19,14 +19,20 @@ TINY = ["--seeds", "1", "--episode-seconds", "2", "--iterations", "1", "--episod
     ("paper_benchmark.py", ["log", "sumo", "cv", "pretrained", "vggrpo"]),
     ("paper_adaln_ablation.py", ["cv", "adaln-zero", "no-adaln"]),
     ("paper_gate_ablation.py", ["pretrained", "gate-none", "gate-0.03-0.06"]),
+    ("paper_methods.py", ["pretrained", "vggrpo", "sft", "dpo", "offline-rl"]),
+    ("paper_data_ablation.py", ["pretrained", "low", "high", "full"]),
 ])
 def test_paper_script_runs_its_pipeline(script: str, rows: list[str], tmp_path: Path) -> None:
-    extra = ["--gates", "none", "0.03,0.06"] if script == "paper_gate_ablation.py" else []
+    extra = {"paper_gate_ablation.py": ["--gates", "none", "0.03,0.06"],
+             "paper_data_ablation.py": ["--train", str(ROOT / "networks/sumo")]}.get(script, [])
     done = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "--work", str(tmp_path), *TINY, *extra],
                           capture_output=True, text=True, timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"},
                           cwd=ROOT)
     assert done.returncode == 0, done.stderr[-2000:]
     results = json.loads((tmp_path / "table" / "results.json").read_text())
+    if script == "paper_data_ablation.py":  # a subset the split left empty has no row
+        rows = [r for r in rows if r == "pretrained" or (tmp_path / "split" / f"{r}.txt").read_text().strip()]
+        assert "full" in rows
     assert [row["planner"] for row in results["summary"]] == rows
     run = [r for r in results["episodes"] if r["status"] != "skipped"]
     assert run and all(r["status"] == "ok" for r in run), results["notes"]

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -70,6 +71,22 @@ def add_scale_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--episode-seconds", type=float, default=None, help="override Scale.episode_seconds")
 
 
+def parse(doc: str, name: str, pretrained: bool = True,
+          more: Callable[[argparse.ArgumentParser], None] | None = None) -> tuple[argparse.Namespace, Scale, Path]:
+    """A paper script's command line: the scale options (and --pretrained, and ``more``); returns the options,
+    the scale and the work folder (--work, default runs/paper-NAME-SCALE)."""
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_scale_arguments(parser)
+    if pretrained:
+        parser.add_argument("--pretrained", type=Path, default=None,
+                            help="the pre-trained checkpoint (default: small scale the shipped one; full: pre-train)")
+    if more is not None:
+        more(parser)
+    args = parser.parse_args()
+    scale = scale_from_args(args)
+    return args, scale, args.work or ROOT / "runs" / f"paper-{name}-{scale.name}"
+
+
 def scale_from_args(args: argparse.Namespace) -> Scale:
     overrides = {f.name: getattr(args, f.name) for f in dataclasses.fields(Scale)
                  if f.name not in ("name", "preset") and getattr(args, f.name, None) is not None}
@@ -108,11 +125,6 @@ def pretrained(scale: Scale, out: Path, adaln: bool = True, seed: int = 0) -> Pa
     return train(config).checkpoint
 
 
-def add_pretrained_argument(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--pretrained", type=Path, default=None,
-                        help="the pre-trained checkpoint (default: small scale the shipped one; full: pre-train here)")
-
-
 def initial_planner(args: argparse.Namespace, scale: Scale, work: Path) -> Path:
     """What post-training starts from: --pretrained, else the shipped checkpoint (small) or a pre-training run."""
     if args.pretrained:
@@ -120,19 +132,30 @@ def initial_planner(args: argparse.Namespace, scale: Scale, work: Path) -> Path:
     return SHIPPED if scale.name == "small" else pretrained(scale, work / "pretrain")
 
 
+def _posttrain_config(scale: Scale, init: Path, data: list[str], out: Path, **fields: Any) -> Any:
+    from scorp_sumo.posttrain.run import PostTrainConfig
+
+    return PostTrainConfig(init=str(init), data=tuple(data), out=str(out), iterations=scale.iterations,
+                           episodes=scale.episodes, episode_seconds=scale.episode_seconds, candidates=scale.candidates,
+                           workers=scale.workers, collect_episodes=scale.episodes * scale.iterations, **fields)
+
+
 def posttrained(scale: Scale, init: Path, data: list[str], out: Path, gate: str = "0.03,0.06", seed: int = 0,
                 method: str = "vggrpo", dataset: str = "") -> Path:
     """``init`` post-trained by `scorp train --method` at this scale (OUT/last.pt), resumed where it stopped."""
     from scorp_sumo.posttrain.methods import post_train
-    from scorp_sumo.posttrain.run import PostTrainConfig
 
-    config = PostTrainConfig(init=str(init), data=tuple(data), out=str(out), method=method, dataset=dataset,
-                             iterations=scale.iterations, episodes=scale.episodes,
-                             episode_seconds=scale.episode_seconds, candidates=scale.candidates, gate=gate,
-                             workers=scale.workers, seed=seed, collect_episodes=scale.episodes * scale.iterations,
-                             resume=(out / "last.pt").is_file())
-    post_train(config, quiet=True)
+    post_train(_posttrain_config(scale, init, data, out, method=method, dataset=dataset, gate=gate, seed=seed,
+                                 resume=(out / "last.pt").is_file()), quiet=True)
     return out / "last.pt"
+
+
+def rollouts(scale: Scale, init: Path, data: list[str], path: Path, seed: int = 0) -> Path:
+    """The rollout dataset of ``init`` on ``data`` (`scorp collect`: as many episodes as VG-GRPO runs at this
+    scale), collected unless ``path`` holds it."""
+    from scorp_sumo.posttrain.methods import collect
+
+    return path if path.is_file() else collect(_posttrain_config(scale, init, data, path.parent, seed=seed), path)
 
 
 def table(scale: Scale, planners: dict[str, str], scenarios: list[str], out: Path) -> dict[str, Any]:
