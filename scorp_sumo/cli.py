@@ -153,8 +153,27 @@ def _add_split(sub: argparse._SubParsersAction, text: str) -> None:
     add_split_parser(sub, text)
 
 
+def _add_render(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.render.run import add_render_parser
+
+    add_render_parser(sub, text)
+
+
+def _add_plot(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.render.curves import add_plot_parser
+
+    add_plot_parser(sub, text)
+
+
+def _add_demo(sub: argparse._SubParsersAction, text: str) -> None:
+    from scorp_sumo.demo import add_demo_parser
+
+    add_demo_parser(sub, text)
+
+
 # name → (one line for `scorp --help`, what builds its parser; the heavy imports happen in there).
 SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], None]]] = {
+    "demo": ("the whole job on the bundled data: convert, post-train, evaluate, draw (minutes on a CPU)", _add_demo),
     "inspect": ("summarise the scenarios of WOMD TFRecord files", _add_inspect),
     "convert": ("convert WOMD scenarios into SUMO scenario bundles", _add_convert),
     "pretrain": ("imitation pre-training of the diffusion planner", _add_pretrain),
@@ -163,6 +182,8 @@ SUBCOMMANDS: dict[str, tuple[str, Callable[[argparse._SubParsersAction, str], No
     "collect": ("collect a rollout dataset of a planner in the closed loop (for DPO and offline RL)", _add_collect),
     "evaluate": ("closed-loop tables of planners and baselines on scenario sets", _add_evaluate),
     "split": ("low / high / full scenario lists from a planner's closed-loop scores", _add_split),
+    "render": ("draw closed-loop episodes of planners side by side (.png, .gif, .mp4)", _add_render),
+    "plot": ("draw a training run's curves (reward, KL, grad norm, gate fractions) to a PNG", _add_plot),
 }
 
 

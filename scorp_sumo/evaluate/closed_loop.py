@@ -9,6 +9,7 @@ own continuation of the start.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -59,11 +60,22 @@ def log_plan(current: np.ndarray, ref: np.ndarray, ref_valid: np.ndarray, k: int
     return plan
 
 
+@dataclass
+class EpisodeTrace:
+    """What `drive_episode` saw, for pictures: every snapshot (index 0 the start) and each decision's plan,
+    keyed by the snapshot index it was made at: (A, T, 4) x, y, heading, speed, the planner's whole horizon
+    T_p (of which T_a steps were executed), the cv / log chunk; none for the sumo driver."""
+
+    snapshots: list = field(default_factory=list)
+    plans: dict[int, np.ndarray] = field(default_factory=dict)
+
+
 def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
-                  replan_every: int | None = None) -> EpisodeMetrics:
+                  replan_every: int | None = None, trace: EpisodeTrace | None = None) -> EpisodeMetrics:
     """One episode of ``sim`` (reset here with ``seed``, which also seeds the planner's sampling) with the
     CAVs driven by ``driver``, which decides anew every ``replan_every`` steps (default: the planner's T_a,
-    10 without a planner; at most T_a for the planner driver, which executes that much of each plan)."""
+    10 without a planner; at most T_a for the planner driver, which executes that much of each plan).
+    ``trace``, where given, receives the snapshots and plans."""
     if driver not in DRIVERS:
         raise ValueError(f"driver must be one of {DRIVERS}, got {driver!r}")
     if driver == "planner" and planner is None:
@@ -99,10 +111,15 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
         else:
             ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
             out = planner.plan(ctx, generator=generator)
-            plan = cav_plans(out.states[0], ctx.frame[0], chosen, current, cfg.exec_steps)[0][:, :steps]  # (A, T, 4)
+            horizon = cav_plans(out.states[0], ctx.frame[0], chosen, current, out.states.shape[-2])[0]  # (A, T_p, 4)
+            plan = horizon[:, :steps]  # (A, T, 4)
+        if trace is not None and plan is not None:
+            trace.plans[len(snaps) - 1] = horizon if driver == "planner" else plan
         snaps += sim.execute(plan, steps)
         snap = snaps[-1]
     s = len(snaps)
+    if trace is not None:
+        trace.snapshots = snaps
     ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
     ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
     ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)

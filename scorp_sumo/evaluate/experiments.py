@@ -141,12 +141,12 @@ def _posttrain_config(scale: Scale, init: Path, data: list[str], out: Path, **fi
 
 
 def posttrained(scale: Scale, init: Path, data: list[str], out: Path, gate: str = "0.03,0.06", seed: int = 0,
-                method: str = "vggrpo", dataset: str = "") -> Path:
+                method: str = "vggrpo", dataset: str = "", quiet: bool = True) -> Path:
     """``init`` post-trained by `scorp train --method` at this scale (OUT/last.pt), resumed where it stopped."""
     from scorp_sumo.posttrain.methods import post_train
 
     post_train(_posttrain_config(scale, init, data, out, method=method, dataset=dataset, gate=gate, seed=seed,
-                                 resume=(out / "last.pt").is_file()), quiet=True)
+                                 resume=(out / "last.pt").is_file()), quiet=quiet)
     return out / "last.pt"
 
 
@@ -158,7 +158,8 @@ def rollouts(scale: Scale, init: Path, data: list[str], path: Path, seed: int = 
     return path if path.is_file() else collect(_posttrain_config(scale, init, data, path.parent, seed=seed), path)
 
 
-def table(scale: Scale, planners: dict[str, str], scenarios: list[str], out: Path) -> dict[str, Any]:
+def table(scale: Scale, planners: dict[str, str], scenarios: list[str], out: Path,
+          progress: bool = False) -> dict[str, Any]:
     """`scorp evaluate` of the rows ``planners`` (row name → baseline name or checkpoint) on ``scenarios``;
     checkpoint rows are named by linking each checkpoint as OUT/../checkpoints/NAME.pt."""
     links = out.parent / "checkpoints"
@@ -174,6 +175,6 @@ def table(scale: Scale, planners: dict[str, str], scenarios: list[str], out: Pat
         specs.append(str(link))
     config = EvaluateConfig(planner=tuple(specs), scenarios=tuple(scenarios), out=str(out), seeds=scale.seeds,
                             workers=scale.workers)
-    results = evaluate(config, SimConfig(episode_seconds=scale.episode_seconds), progress=False)
+    results = evaluate(config, SimConfig(episode_seconds=scale.episode_seconds), progress=progress)
     print((out / "table.md").read_text(), end="")
     return results

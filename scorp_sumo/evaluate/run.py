@@ -112,20 +112,28 @@ def _digest(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
 
 
-def _checkpoints(config: EvaluateConfig) -> dict[str, Planner]:
-    """Every checkpoint row, loaded here first: a bad one is a one-line error before anything runs."""
+def load_checkpoints(specs: tuple[str, ...], replan_every: int) -> dict[str, Planner]:
+    """Every checkpoint row of ``specs``, loaded here first: a bad one is a one-line error before anything runs."""
     out = {}
-    for spec in config.planner:
+    for spec in specs:
         if spec in BASELINES:
             continue
         if not Path(spec).is_file():
             raise FileNotFoundError(f"{spec}: no such checkpoint (nor one of the baselines {', '.join(BASELINES)})")
         planner = Planner.from_checkpoint(spec)
-        if planner.config.exec_steps < config.replan_every:
+        if planner.config.exec_steps < replan_every:
             raise CheckpointError(f"{spec}: the planner executes {planner.config.exec_steps} steps of a plan, "
-                                  f"fewer than --replan-every {config.replan_every}")
+                                  f"fewer than --replan-every {replan_every}")
         out[spec] = planner
     return out
+
+
+def shared_sim_config(sim: SimConfig, planners: list[Planner]) -> SimConfig:
+    """The one simulation configuration of every row: at most as many CAVs as the smallest N_a among the
+    planners, and their polyline width where they agree on one."""
+    points = {p.config.num_points for p in planners}
+    return dataclasses.replace(sim, max_cavs=min([sim.max_cavs, *(p.config.num_agents for p in planners)]),
+                               polyline_points=points.pop() if len(points) == 1 else sim.polyline_points)
 
 
 def _open_pool(config: EvaluateConfig, sim: SimConfig) -> InlinePool | WorkerPool | RayWorkerPool:
@@ -136,13 +144,10 @@ def _open_pool(config: EvaluateConfig, sim: SimConfig) -> InlinePool | WorkerPoo
 
 def evaluate(config: EvaluateConfig, sim: SimConfig = SimConfig(), progress: bool = True) -> dict[str, Any]:
     """Run the evaluation and write its outputs to ``config.out``; returns what results.json holds."""
-    checkpoints = _checkpoints(config)
+    checkpoints = load_checkpoints(config.planner, config.replan_every)
     if not config.scenarios:
         raise ValueError("scorp evaluate: --scenarios names no scenario")
-    agents = [p.config.num_agents for p in checkpoints.values()]
-    points = {p.config.num_points for p in checkpoints.values()}
-    sim = dataclasses.replace(sim, max_cavs=min([sim.max_cavs, *agents]),
-                              polyline_points=points.pop() if len(points) == 1 else sim.polyline_points)
+    sim = shared_sim_config(sim, list(checkpoints.values()))
     names = row_names(config.planner)
     notes: list[str] = []
     scenarios = []

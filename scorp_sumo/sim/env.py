@@ -83,14 +83,15 @@ class ScorpEnv:
         self._start, self._last = snap.time, snap
         return self.observe(snap), self._info(snap, [], {})
 
-    def step(self, action: np.ndarray) -> tuple[SceneContext, float, bool, bool, dict]:
+    def step(self, action: np.ndarray) -> tuple[SceneContext | None, float, bool, bool, dict]:
         controls = np.asarray(action, np.float64)
         if controls.ndim != 3 or controls.shape[0] != len(self.sim.cav_ids) or controls.shape[2] != 2:
             raise ValueError(f"action must be (num CAVs={len(self.sim.cav_ids)}, T, 2) controls, got {controls.shape}")
         return self.follow(self.sim.plan_from_controls(controls))
 
-    def follow(self, states: np.ndarray) -> tuple[SceneContext, float, bool, bool, dict]:
-        """`step` for planned CAV states (A_cav, T, 4) in SUMO coordinates instead of controls."""
+    def follow(self, states: np.ndarray) -> tuple[SceneContext | None, float, bool, bool, dict]:
+        """`step` for planned CAV states (A_cav, T, 4) in SUMO coordinates instead of controls. The observation
+        is None once every CAV has left (terminated)."""
         before = self._last
         snaps = self.sim.execute(states)
         after = snaps[-1]
@@ -100,7 +101,8 @@ class ScorpEnv:
         terminated = not after.agents.valid[: after.num_cavs].any()  # every CAV has left the map
         truncated = after.time - self._start >= self.config.sim.episode_seconds - 1e-6
         terms = {k: v[0] for k, v in reward.terms.items()}
-        return self.observe(after), float(reward.total[0]), terminated, truncated, self._info(after, snaps, terms)
+        obs = None if terminated else self.observe(after)  # no scene without a CAV
+        return obs, float(reward.total[0]), terminated, truncated, self._info(after, snaps, terms)
 
     def _info(self, snap: Snapshot, snaps: list[Snapshot], terms: dict) -> dict:
         return {"time": snap.time, "cav_ids": self.sim.cav_ids, "snapshot": snap, "snapshots": snaps,
