@@ -228,3 +228,16 @@ def test_sumo_persons_and_bicycles_reach_the_scene_context() -> None:
         assert AGENT_TYPES.index("pedestrian") in kinds
     finally:
         env.close()
+
+
+def test_a_disposed_simulation_leaves_no_temporary_log_and_a_given_log_dir_stays(tmp_path: Path) -> None:
+    cfg = GRID / "grid_actuated.sumocfg"
+    with CoSim(ScenarioSource.open(cfg), SimConfig(start_time=20.0)) as sim:
+        sim.reset()
+        temporary = sim.log_file.parent
+        sim.reset()  # a reset keeps the folder: the episode log is read while the simulation lives
+        assert temporary.is_dir() and sim.log_file.is_file()
+    assert not temporary.exists()
+    with CoSim(ScenarioSource.open(cfg), SimConfig(start_time=20.0, log_dir=str(tmp_path / "logs"))) as sim:
+        sim.reset()
+    assert (tmp_path / "logs" / "sumo.log").is_file()

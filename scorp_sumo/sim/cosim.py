@@ -19,6 +19,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 import math
+import shutil
 import tempfile
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -207,6 +208,8 @@ class CoSim:
         self._lane_lines = shapely.STRtree([shapely.LineString([p[:2] for p in lane.getShape()])
                                             for edge in self.net.getEdges(withInternal=True)
                                             for lane in edge.getLanes() if len(lane.getShape()) >= 2])
+        # Without --log-dir the episode log lives in a temporary folder that `dispose` removes.
+        self._temporary_log = not config.log_dir
         self._log_dir = Path(config.log_dir) if config.log_dir else Path(tempfile.mkdtemp(prefix="scorp-sumo-"))
         self._log_dir.mkdir(parents=True, exist_ok=True)
         self._log = SumoLog(self._log_dir / "sumo.log")
@@ -291,11 +294,18 @@ class CoSim:
                 libsumo.close()
         self._log.close()
 
+    def dispose(self) -> None:
+        """Close for good: also remove the temporary folder of the episode log (none given in SimConfig.log_dir),
+        so that a long run creating many simulations leaves no files behind."""
+        self.close()
+        if self._temporary_log:
+            shutil.rmtree(self._log_dir, ignore_errors=True)
+
     def __enter__(self) -> CoSim:
         return self
 
     def __exit__(self, *_exc) -> None:
-        self.close()
+        self.dispose()
 
     def _forked_error(self, err: ForkError, what: str) -> SimulationError:
         """One line for a failure in a forked copy of the simulation."""

@@ -53,6 +53,7 @@ class ScorpEnv:
         else:
             source = scenario if isinstance(scenario, ScenarioSource) else ScenarioSource.open(scenario)
             self.sim = CoSim(source, config.sim)
+        self._owns_sim = not isinstance(scenario, CoSim)
         self.road: OffroadMap | None = None  # built at the first reset, for the CAVs' vehicle classes
         self._road_classes: tuple[str, ...] = ()
         self.routes: Routes | None = None
@@ -109,7 +110,12 @@ class ScorpEnv:
                 "reward_terms": terms}
 
     def close(self) -> None:
-        self.sim.close()
+        """Close SUMO; a simulation this env made is disposed of (its temporary log removed), one handed in
+        stays its owner's."""
+        if self._owns_sim:
+            self.sim.dispose()
+        else:
+            self.sim.close()
 
 
 def road_map(sim: CoSim, vclasses: tuple[str, ...]) -> OffroadMap:

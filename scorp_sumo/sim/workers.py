@@ -59,13 +59,13 @@ class _SimCache:
     def get(self, scenario: str) -> CoSim:
         if self.sim is None or self.scenario != scenario:
             if self.sim is not None:
-                self.sim.close()
+                self.sim.dispose()  # its temporary episode log goes with it
             self.sim, self.scenario = CoSim(ScenarioSource.open(scenario), self.config), scenario
         return self.sim
 
     def close(self) -> None:
         if self.sim is not None:
-            self.sim.close()
+            self.sim.dispose()
 
 
 def run_job(cache: _SimCache, fn: EpisodeFn, job: Job) -> EpisodeResult:
