@@ -130,9 +130,8 @@ def test_ray_vector_env_replaces_a_dead_actor(four_way_bundle: Path) -> None:
     ray = pytest.importorskip("ray")
     from scorp_sumo.rl.vector import RayVectorEnv
 
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    env = RayVectorEnv([four_way_bundle, PLAIN], small(episode_seconds=2.0))  # a local Ray, or the one running
     try:
-        env = RayVectorEnv([four_way_bundle, PLAIN], small(episode_seconds=2.0))
         obs, _ = env.reset(seed=0)
         assert env.observation_space.contains(obs)
         ray.kill(env.actors[0])
@@ -140,9 +139,8 @@ def test_ray_vector_env_replaces_a_dead_actor(four_way_bundle: Path) -> None:
         assert env.restarts == 1 and truncated[0] and infos["worker_restarted"][0]
         obs, rewards, _, _, _ = env.step(env.action_space.sample())
         assert env.observation_space.contains(obs) and np.isfinite(rewards).all()
-        env.close()
     finally:
-        ray.shutdown()
+        env.close()
 
 
 def test_stable_baselines3_ppo_and_a_per_agent_loop_run_unadapted() -> None:

@@ -83,12 +83,14 @@ def make_vector_env(scenarios: Sequence[str | Path], config: GymConfig = GymConf
 
 
 class RayVectorEnv(VectorEnv):
-    """One `ScorpGymEnv` per Ray actor (``ray.init`` first, or RAY_ADDRESS for a cluster)."""
+    """One `ScorpGymEnv` per Ray actor: on the Ray already running, the cluster at ``address`` (or RAY_ADDRESS),
+    else a local one started here, as the co-simulation's Ray worker pool does."""
 
     def __init__(self, scenarios: Sequence[str | Path], config: GymConfig = GymConfig(),
-                 num_cpus_per_env: float = 1.0) -> None:
-        import ray
+                 num_cpus_per_env: float = 1.0, address: str | None = None) -> None:
+        from converters.ray_cluster import init_ray
 
+        ray = init_ray(address)
         if not scenarios:
             raise ValueError("RayVectorEnv: no scenario")
         self._ray = ray
