@@ -23,7 +23,6 @@ import gymnasium
 import numpy as np
 
 from scorp_sumo.rl.spaces import action_space, observation_space, to_observation
-from scorp_sumo.scene import build_context, select_agents
 from scorp_sumo.sim.cosim import SimConfig, SimulationError, Snapshot
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 
@@ -42,18 +41,6 @@ class GymConfig:
         if self.env.sim.max_cavs > self.cav_slots:
             raise ValueError(f"GymConfig: env.sim.max_cavs ({self.env.sim.max_cavs}) must not exceed cav_slots "
                              f"({self.cav_slots}): every CAV needs an action slot")
-
-
-def scene_for(env: ScorpEnv, snap: Snapshot, first: int | None = None) -> tuple[Any, np.ndarray]:
-    """The scene of ``snap`` (in the frame of snapshot agent ``first`` when given, else the first CAV's), and
-    each CAV's context row (-1: not in the scene)."""
-    limit = env.config.scene.num_agents
-    chosen = select_agents(snap.agents, limit)
-    if first is not None:
-        chosen = np.concatenate([[first], chosen[chosen != first]])[:limit]
-    ctx, chosen = build_context(snap.agents, env.sim.roadmap, env.sim.roadmap.tl_states(snap.tls_states),
-                                env.config.scene, chosen=chosen)
-    return ctx, chosen
 
 
 def cav_rows(chosen: np.ndarray, num_cavs: int, slots: int) -> np.ndarray:
@@ -89,7 +76,7 @@ class ScorpGymEnv(gymnasium.Env):
             empty = {k: np.zeros(s.shape, s.dtype) for k, s in self.observation_space.spaces.items()}
             empty["cav_row"][:] = -1
             return empty
-        ctx, chosen = scene_for(self.env, snap)
+        ctx, chosen = self.env.scene(snap)
         return to_observation(ctx, cav_rows(chosen, snap.num_cavs, self.config.cav_slots))
 
     def _info(self, snap: Snapshot, terms: dict[str, np.ndarray]) -> dict[str, Any]:

@@ -18,7 +18,7 @@ from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
 from scorp_sumo.metrics.reward import TERMS
-from scorp_sumo.rl.gym_env import GymConfig, ScorpGymEnv, cav_rows, scene_for
+from scorp_sumo.rl.gym_env import GymConfig, ScorpGymEnv, cav_rows
 from scorp_sumo.rl.spaces import to_observation
 from scorp_sumo.sim.cosim import Snapshot
 
@@ -48,7 +48,7 @@ class ScorpParallelEnv(ParallelEnv):
             if not snap.agents.valid[slot]:
                 out[agent] = self.single._observe(snap)  # its last step: the shared scene stands in for its own
                 continue
-            ctx, chosen = scene_for(self.single.env, snap, first=slot)
+            ctx, chosen = self.single.env.scene(snap, first=slot)
             out[agent] = to_observation(ctx, cav_rows(chosen, snap.num_cavs, self.config.cav_slots))
         return out
 

@@ -59,6 +59,7 @@ class ScorpEnv:
         self.routes: Routes | None = None
         self._start = 0.0
         self._last: Snapshot | None = None
+        self._scene_memo: tuple[Snapshot, int | None, tuple[SceneContext, np.ndarray]] | None = None
 
     @property
     def snapshot(self) -> Snapshot | None:
@@ -68,11 +69,22 @@ class ScorpEnv:
     def observe(self, snapshot: Snapshot) -> SceneContext:
         return self.scene(snapshot)[0]
 
-    def scene(self, snapshot: Snapshot) -> tuple[SceneContext, np.ndarray]:
-        """The planner's scene of ``snapshot`` and its chosen agents (row a is snapshot agent chosen[a])."""
+    def scene(self, snapshot: Snapshot, first: int | None = None) -> tuple[SceneContext, np.ndarray]:
+        """The planner's scene of ``snapshot`` and its chosen agents (row a is snapshot agent chosen[a]), in the
+        frame of snapshot agent ``first`` when given (it becomes row 0), else of the first CAV.
+
+        The last scene is kept: `step` observes the new snapshot, and the next decision (a rollout step, a
+        wrapper's observation) asks for the same one again."""
+        if self._scene_memo is not None and self._scene_memo[0] is snapshot and self._scene_memo[1] == first:
+            return self._scene_memo[2]
+        limit = self.config.scene.num_agents
+        chosen = select_agents(snapshot.agents, limit)
+        if first is not None:
+            chosen = np.concatenate([[first], chosen[chosen != first]])[:limit]
         lights = self.sim.roadmap.tl_states(snapshot.tls_states)
-        return build_context(snapshot.agents, self.sim.roadmap, lights, self.config.scene,
-                             chosen=select_agents(snapshot.agents, self.config.scene.num_agents))
+        scene = build_context(snapshot.agents, self.sim.roadmap, lights, self.config.scene, chosen=chosen)
+        self._scene_memo = (snapshot, first, scene)
+        return scene
 
     def reset(self, seed: int | None = None, options: dict | None = None) -> tuple[SceneContext, dict]:
         del options  # no reset options yet; accepted for the Gymnasium signature
