@@ -16,13 +16,12 @@ from pathlib import Path
 from typing import Any
 
 import torch
-from torch import nn
 
 from scorp_sumo.dynamics import rollout
 from scorp_sumo.planner import CheckpointError, Planner
 from scorp_sumo.posttrain.offline_loss import awr_weights, dpo_loss, weighted_regression
 from scorp_sumo.posttrain.rollout import Group
-from scorp_sumo.posttrain.update import likelihood_scale
+from scorp_sumo.posttrain.update import likelihood_scale, optimizer_step
 from scorp_sumo.scene import SceneContext
 from scorp_sumo.train.pretrain import pretrain_loss, pretrain_rows
 
@@ -75,17 +74,6 @@ def load_rollouts(path: str | os.PathLike[str], planner: Planner) -> list[Sample
             for g in data["groups"]]
 
 
-def _step(planner: Planner, optimizer: torch.optim.Optimizer, loss: torch.Tensor, grad_clip: float,
-          where: str) -> float:
-    if not torch.isfinite(loss):
-        raise FloatingPointError(f"{where}: loss is {float(loss)}")
-    optimizer.zero_grad(set_to_none=True)
-    loss.backward()
-    grad_norm = float(nn.utils.clip_grad_norm_(planner.parameters(), grad_clip))
-    optimizer.step()
-    return grad_norm
-
-
 def preference_pairs(samples: Sequence[Sample]) -> list[tuple[int, int, int]]:
     """(group, preferred, dispreferred): the best and the worst candidate of every group whose rewards differ."""
     out = []
@@ -130,7 +118,7 @@ def dpo_epoch(policy: Planner, reference: Planner, samples: Sequence[Sample], op
         with torch.no_grad():
             ref_w, ref_l = pair_log_probs(reference, samples, batch, positions, likelihood)
         loss, stats = dpo_loss(logp_w, logp_l, ref_w, ref_l, beta)
-        grad_norm = _step(policy, optimizer, loss, grad_clip, f"DPO mini-batch {start // batch_size}")
+        grad_norm = optimizer_step(policy, optimizer, loss, grad_clip, f"DPO mini-batch {start // batch_size}")
         log.append({"loss": float(loss.detach()), **stats, "grad_norm": grad_norm, "samples": len(batch)})
     return log
 
@@ -163,7 +151,7 @@ def awr_epoch(policy: Planner, samples: Sequence[Sample], optimizer: torch.optim
         w = torch.stack([weights[i][c] for i, c in batch])  # (B,)
         losses, counts = pretrain_rows(policy.model, policy.model, policy.diffusion, ctx, generator)
         loss = weighted_regression(losses, counts, w)
-        grad_norm = _step(policy, optimizer, loss, grad_clip, f"AWR mini-batch {start // batch_size}")
+        grad_norm = optimizer_step(policy, optimizer, loss, grad_clip, f"AWR mini-batch {start // batch_size}")
         log.append({"loss": float(loss.detach()), "weight_max": float(w.max()), "grad_norm": grad_norm,
                     "samples": len(batch)})
     return log
@@ -177,7 +165,7 @@ def sft_epoch(policy: Planner, scenes: Sequence[SceneContext], optimizer: torch.
     for start in range(0, len(order), batch_size):
         ctx = SceneContext.cat([scenes[i] for i in order[start:start + batch_size]])
         loss = pretrain_loss(policy.model, policy.model, policy.diffusion, ctx, generator)
-        grad_norm = _step(policy, optimizer, loss, grad_clip, f"SFT mini-batch {start // batch_size}")
+        grad_norm = optimizer_step(policy, optimizer, loss, grad_clip, f"SFT mini-batch {start // batch_size}")
         log.append({"loss": float(loss.detach()), "grad_norm": grad_norm, "samples": ctx.agent_valid.shape[0]})
     return log
 

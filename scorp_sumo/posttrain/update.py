@@ -63,6 +63,19 @@ def likelihood_scale(agents: torch.Tensor, dims: int, likelihood: str = "sum") -
     return 1.0 / max(int(agents.sum()) * dims, 1) if likelihood == "mean" else 1.0
 
 
+def optimizer_step(policy: Planner, optimizer: torch.optim.Optimizer, loss: torch.Tensor, grad_clip: float,
+                   where: str) -> float:
+    """One update of every post-training method: a non-finite loss stops with FloatingPointError naming
+    ``where``; returns the gradient norm before clipping to ``grad_clip``."""
+    if not torch.isfinite(loss):
+        raise FloatingPointError(f"{where}: loss is {float(loss)}")
+    optimizer.zero_grad(set_to_none=True)
+    loss.backward()
+    grad_norm = float(nn.utils.clip_grad_norm_(policy.parameters(), grad_clip))
+    optimizer.step()
+    return grad_norm
+
+
 def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], optimizer: torch.optim.Optimizer,
                  generator: torch.Generator, batch_size: int = 16, beta: float = 0.1,
                  clip: tuple[float, float] = CLIP, gate: tuple[float, float] | None = GATE,
@@ -90,12 +103,7 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
         logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
                                         for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
         loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, weights[batch[:, 2]], beta, clip, kl_max)
-        if not torch.isfinite(loss):
-            raise FloatingPointError(f"post-training loss is {float(loss)} at mini-batch {start // batch_size}")
-        optimizer.zero_grad(set_to_none=True)
-        loss.backward()
-        grad_norm = float(nn.utils.clip_grad_norm_(policy.parameters(), grad_clip))
-        optimizer.step()
+        grad_norm = optimizer_step(policy, optimizer, loss, grad_clip, f"VG-GRPO mini-batch {start // batch_size}")
         log.append({"loss": float(loss.detach()), **stats, "grad_norm": grad_norm, "pairs": len(batch)})
     return log
 
