@@ -13,7 +13,7 @@ from PIL import Image
 
 from scorp_sumo.cli import main
 from scorp_sumo.render.curves import plot_runs
-from scorp_sumo.render.frames import AGENT_COLOURS, OFFROAD, ROAD, Renderer
+from scorp_sumo.render.frames import AGENT_COLOURS, OFFROAD, ROAD, Renderer, box_corners
 from scorp_sumo.render.run import RenderConfig, trace_episodes
 from scorp_sumo.sim.cosim import SOURCES, SimConfig
 
@@ -44,7 +44,7 @@ def _check_frame(layer, panels, renderer: Renderer, k: int) -> None:
     for i, panel in enumerate(panels):
         snap = panel.trace.snapshots[min(k, len(panel.trace.snapshots) - 1)]
         boxes = snap.boxes()
-        footprints = [shapely.Polygon(c) for c in _corners(boxes)]
+        footprints = [shapely.Polygon(c) for c in box_corners(boxes)]
         for j in np.flatnonzero(snap.agents.valid):
             centre = shapely.Point(boxes[j, :2])
             # An agent's own centre pixel shows its source's colour, unless another box covers it.
@@ -74,12 +74,6 @@ def _check_frame(layer, panels, renderer: Renderer, k: int) -> None:
         if len(off):
             pixels = image[tuple(renderer.to_pixel(i, off)[:, ::-1].T)]
             assert _near(pixels, OFFROAD, 8).mean() > 0.97
-
-
-def _corners(boxes: np.ndarray) -> np.ndarray:
-    from scorp_sumo.render.frames import box_corners
-
-    return box_corners(boxes)
 
 
 def test_frames_show_each_agent_in_its_colour_where_it_is_and_lanes_where_they_are(four_way_bundle: Path) -> None:

@@ -130,6 +130,7 @@ def test_ray_vector_env_replaces_a_dead_actor(four_way_bundle: Path) -> None:
     ray = pytest.importorskip("ray")
     from scorp_sumo.rl.vector import RayVectorEnv
 
+    running = ray.is_initialized()  # another test's Ray (and its runtime_env) is used, and left as it was
     env = RayVectorEnv([four_way_bundle, PLAIN], small(episode_seconds=2.0))  # a local Ray, or the one running
     try:
         obs, _ = env.reset(seed=0)
@@ -141,6 +142,8 @@ def test_ray_vector_env_replaces_a_dead_actor(four_way_bundle: Path) -> None:
         assert env.observation_space.contains(obs) and np.isfinite(rewards).all()
     finally:
         env.close()
+        if not running:  # a Ray started here would carry no runtime_env into later tests
+            ray.shutdown()
 
 
 def test_stable_baselines3_ppo_and_a_per_agent_loop_run_unadapted() -> None:

@@ -175,10 +175,5 @@ class _RemoteEnv:
     def step(self, action: np.ndarray) -> tuple[dict, float, bool, bool, dict]:
         return self.env.step(action)
 
-    def pid(self) -> int:
-        import os
-
-        return os.getpid()
-
     def close(self) -> None:
         self.env.close()
