@@ -19,6 +19,7 @@ from converters.womd import (
     decode_scenario,
     encode_scenario,
     iter_scenarios,
+    native_readers,
     read_scenario,
     scan_scenarios,
     write_tfrecord,
@@ -120,6 +121,8 @@ def test_encode_decode_round_trip_on_real_record(real_record: Path) -> None:
 # --- bulk wire readers against the field-by-field path ----------------------------------------------
 
 BULK_READERS = ("state_table", "polylines", "lane_tails", "lane_state_table")
+NATIVE_READERS = ("native_state_table", "native_map_features", "native_lane_state_table")
+needs_native = pytest.mark.skipif(not native_readers.AVAILABLE, reason="converters.womd._wire is not built")
 FIELD_BY_FIELD = ("_state_columns", "_points", "_lane_links", "_lane_state_rows")
 
 
@@ -152,18 +155,34 @@ def counted(name: str, calls: Counter[str]):
     return reader
 
 
-def decode_both(data: bytes, monkeypatch: pytest.MonkeyPatch) -> tuple[Scenario, Scenario, Counter[str]]:
-    """(decoded as usual, decoded field by field only, field-by-field calls made by the usual decode)."""
+def decode_both(data: bytes, monkeypatch: pytest.MonkeyPatch,
+                native: bool = False) -> tuple[Scenario, Scenario, Counter[str]]:
+    """(decoded as usual, decoded field by field only, calls made by the usual decode: to the field-by-field
+    readers, and "none:" + name for each C reader that returned None). The usual decode uses the C readers only
+    if ``native``, else it starts with the numpy bulk readers."""
     calls: Counter[str] = Counter()
     with monkeypatch.context() as m:
         for name in FIELD_BY_FIELD:
             m.setattr(decode, name, counted(name, calls))
+        for name in NATIVE_READERS:
+            m.setattr(decode, name, gave_none(name, calls) if native else lambda *a: None)
         fast = decode_scenario(data)
     with monkeypatch.context() as m:
-        for name in BULK_READERS:
+        for name in BULK_READERS + NATIVE_READERS:
             m.setattr(decode, name, lambda *a: None)
         slow = decode_scenario(data)
     return fast, slow, calls
+
+
+def gave_none(name: str, calls: Counter[str]):
+    original = getattr(decode, name)
+
+    def reader(*args):
+        out = original(*args)
+        if out is None:
+            calls["none:" + name] += 1
+        return out
+    return reader
 
 
 @pytest.mark.parametrize("path", sorted(BUNDLED_WOMD.glob("*.tfrecord")), ids=lambda p: p.stem)
@@ -505,6 +524,80 @@ def test_bulk_readers_on_unusual_record_bytes(edit, bulk: bool, monkeypatch: pyt
     fast, slow, calls = decode_both(data, monkeypatch)
     assert bool(calls) is not bulk
     assert_identical(fast, slow)
+
+
+PROTO_EDITS = [clear_some_state_fields, negative_and_wide_lane_links, unknown_field_in_a_state, unknown_boundary_type,
+               unknown_boundary_type_beside_a_known_one, segment_hidden_in_a_nested_segment, unset_neighbor_field,
+               unset_boundary_field, unset_field_in_the_last_boundary, boundary_tokens_shifted, empty_neighbor,
+               lane_end_mark_as_entry_lane, dangling_lane_references, point_without_z, unknown_field_in_a_point]
+BYTE_EDITS = [states_reversed, track_id_after_states, track_id_between_states, state_copy_in_an_unknown_field,
+              unknown_group_before_the_tracks, overlong_key_of_a_track, lane_in_two_entries, lane_replaced_by_road_line,
+              lane_fields_reversed, lane_points_interleaved, overlong_varint_in_a_segment, five_byte_negative_int32,
+              entry_and_exit_lanes_unpacked, boundary_type_moved_to_the_next_boundary, lane_state_fields_reversed,
+              unknown_signal_state, unknown_field_in_a_lane_state, unknown_field_for_a_signal_state,
+              lane_state_with_wide_lane_id]
+# What the C walk leaves to the other readers: a group, a oneof set twice (the parser merges or replaces), and a
+# closed-enum value the schema does not know (the parser keeps it as an unknown field).
+NATIVE_LEAVES = {unknown_group_before_the_tracks: {"native_state_table", "native_map_features",
+                                                   "native_lane_state_table"},
+                 lane_in_two_entries: {"native_map_features"}, lane_replaced_by_road_line: {"native_map_features"},
+                 unknown_boundary_type: {"native_map_features"},
+                 unknown_boundary_type_beside_a_known_one: {"native_map_features"},
+                 unknown_signal_state: {"native_lane_state_table"}}
+
+
+def edited_record(edit) -> bytes:
+    if edit in PROTO_EDITS:
+        proto = four_way()
+        edit(proto)
+        return proto.SerializeToString()
+    return edit(TFRecordFile(BUNDLED_WOMD / "four_way.tfrecord").read(0))
+
+
+@needs_native
+@pytest.mark.parametrize("edit", PROTO_EDITS + BYTE_EDITS, ids=lambda edit: edit.__name__)
+def test_native_readers_on_unusual_layouts(edit, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every layout above decodes in C as the parser reads it, or is left to the other readers: the same result."""
+    fast, slow, calls = decode_both(edited_record(edit), monkeypatch, native=True)
+    assert {name.removeprefix("none:") for name in calls if name.startswith("none:")} == NATIVE_LEAVES.get(edit, set())
+    assert_identical(fast, slow)
+
+
+@needs_native
+@pytest.mark.parametrize("path", sorted(BUNDLED_WOMD.glob("*.tfrecord")), ids=lambda p: p.stem)
+def test_native_readers_match_field_by_field_on_bundled_records(path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    for data in TFRecordFile(path):
+        fast, slow, calls = decode_both(data, monkeypatch, native=True)
+        assert not calls, "the C readers should read these records themselves"
+        assert_identical(fast, slow)
+
+
+@needs_native
+def test_native_readers_match_field_by_field_on_real_record(real_record: Path,
+                                                            monkeypatch: pytest.MonkeyPatch) -> None:
+    fast, slow, calls = decode_both(TFRecordFile(real_record).read(0), monkeypatch, native=True)
+    assert not calls
+    assert_identical(fast, slow)
+
+
+@needs_native
+def test_native_walks_refuse_what_they_cannot_read() -> None:
+    from converters.womd import _wire
+    whole = np.zeros(1, np.int64)
+    ends = lambda data: np.array([len(data)], np.int64)  # noqa: E731
+    ok = wire.length_delimited(2, b"abc")
+    starts, stops, parents, which = (np.frombuffer(x, np.int64) for x in _wire.spans(ok, whole, ends(ok), (2,)))
+    assert [ok[a:b] for a, b in zip(starts, stops, strict=True)] == [b"abc"] and parents == [0] and which == [0]
+    for bad in (ok[:-1], b"\x80", wire.key(2, 3) + ok, wire.key(2, 0) + b"\x01"):  # truncated, varint, group, type
+        assert _wire.spans(bad, whole, ends(bad), (2,)) is None, bad
+    out = np.zeros(1, np.float64)
+    double = wire.key(1, 1) + struct.pack("<d", 2.5)
+    assert _wire.fields(double, whole, ends(double), None, ((1, "d", 0, 0, 0, 1),), (out,)) and out[0] == 2.5
+    assert _wire.fields(double, whole, ends(double), np.ones(1, np.int64), ((1, "d", 0, 0, 0, 1),), (out,)) is None
+    enum = wire.key(1, 0) + wire.encode_varint(9)
+    assert _wire.fields(enum, whole, ends(enum), None, ((1, "e", 8, 0, 0, 1),), (np.zeros(1, np.int32),)) is None
+    with pytest.raises(TypeError):
+        _wire.spans(ok, np.zeros(1, np.float64), ends(ok), (2,))
 
 
 def test_unusual_record_bytes_change_the_scenario() -> None:

@@ -5,8 +5,10 @@ non-fatal oddities (single-point lanes, dangling lane references, validity gaps)
 `Scenario.issues`, each naming the file and record.
 
 The bulk of a scenario (track states, map points, lane neighbours and boundaries, signal reports) is read
-from the record's own bytes by the bulk readers of `converters.womd.wire_readers` (why, and their contract,
-are in its docstring); where one returns None, that part is read here field by field, with the same result.
+from the record's own bytes: in C by `converters.womd.native_readers` where its module is built, else (or where
+one of those returns None) with numpy by the bulk readers of `converters.womd.wire_readers` (why, and their
+contract, are in its docstring); where one of these returns None, that part is read here field by field. Each
+way gives the same result.
 """
 
 from __future__ import annotations
@@ -23,6 +25,10 @@ import numpy as np
 from google.protobuf.message import DecodeError, Message
 
 from converters.errors import RecordError
+from converters.womd import native_readers
+from converters.womd.native_readers import lane_state_table as native_lane_state_table
+from converters.womd.native_readers import map_features as native_map_features
+from converters.womd.native_readers import state_table as native_state_table
 from converters.womd.proto import scenario_pb2 as pb
 from converters.womd.tfrecord import TFRecordFile
 from converters.womd.types import (
@@ -45,6 +51,7 @@ from converters.womd.wire_readers import (
     STATE_DTYPES,
     STATE_FIELDS,
     VIEWS,
+    MapPayloads,
     build,
     key,
     lane_state_table,
@@ -147,16 +154,22 @@ def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
     for track in proto.tracks:
         if len(track.states) != num_steps:
             raise ValueError(f"track {track.id} has {len(track.states)} states, scenario has {num_steps} timestamps")
-    columns = state_table(data, len(proto.tracks), num_steps) if proto.tracks and num_steps else None
+    columns = None
+    if proto.tracks and num_steps:
+        columns = native_state_table(data, len(proto.tracks), num_steps) if native_readers.AVAILABLE else None
+        if columns is None:
+            columns = state_table(data, len(proto.tracks), num_steps)
     if columns is None:
         columns = _state_columns(proto, num_steps)
     return Tracks(np.array([t.id for t in proto.tracks], np.int64), np.array([t.object_type for t in proto.tracks],
                                                                               np.int8), *columns)
 
 
-def _signals(proto: pb.Scenario, blobs: Sequence[bytes], num_steps: int) -> SignalTable:
+def _signals(proto: pb.Scenario, data: bytes, blobs: Sequence[bytes], num_steps: int) -> SignalTable:
     """Signal reports by step and lane: lanes in order of first report, the last report of a lane in a step."""
-    reports = lane_state_table(blobs)
+    reports = native_lane_state_table(data) if native_readers.AVAILABLE else None
+    if reports is None:
+        reports = lane_state_table(blobs)
     lanes, states, points = _lane_state_rows(proto) if reports is None else reports
     counts = [len(dms.lane_states) for dms in proto.dynamic_map_states]
     lane_ids, first, inverse = np.unique(lanes, return_index=True, return_inverse=True)
@@ -239,9 +252,9 @@ def _from_proto(proto: pb.Scenario, data: bytes, source: str, index: int) -> Sce
     if not 0 <= proto.current_time_index < max(num_steps, 1):
         raise ValueError(f"current_time_index {proto.current_time_index} out of range for {num_steps} steps")
 
-    lanes, road_lines, road_edges, stop_signs, polygons, order = _map_features(proto, view.map_features)
+    lanes, road_lines, road_edges, stop_signs, polygons, order = _map_features(proto, data, view.map_features)
     issues = [f"{where}: {msg}" for msg in _map_issues(lanes, stop_signs) + _validity_gaps(tracks)]
-    signals = _signals(proto, view.dynamic_map_states.lane_states, num_steps)
+    signals = _signals(proto, data, view.dynamic_map_states.lane_states, num_steps)
     issues += [f"{where}: traffic signal on missing lane {lid}" for lid in signals.lane_ids if lid not in lanes]
     return Scenario(
         scenario_id=proto.scenario_id,
@@ -269,51 +282,63 @@ def _feature_payloads(count: int, data: Message) -> dict[str, list[bytes]] | Non
     return payloads if sum(map(len, payloads.values())) == count else None
 
 
-def _map_features(proto: pb.Scenario, feature_data: Message) -> tuple[
+def _map_features(proto: pb.Scenario, data: bytes, feature_data: Message) -> tuple[
         dict[int, Lane], dict[int, RoadLine], dict[int, RoadEdge], dict[int, StopSign],
         dict[str, dict[int, PolygonFeature]], list[tuple[str, int]]]:
     """Lanes, road lines, road edges, stop signs, polygons by kind, and the (kind, id) order of the record."""
     features = proto.map_features
-    kinds, ids = list(map(_FEATURE_KIND, features)), list(map(_ID, features))
-    order = [(kind or "", fid) for kind, fid in zip(kinds, ids, strict=True)]
-    groups: dict[str, tuple[list, list]] = {kind: ([], []) for kind in KINDS}  # ids and parsed payloads
-    for feature, kind, fid in zip(features, kinds, ids, strict=True):
+    read = native_map_features(data) if native_readers.AVAILABLE else None
+    if read is None:
+        read = _map_payloads(features, feature_data)
+    order = list(zip(read.kinds, read.ids, strict=True))
+    ids_of: dict[str, list[int]] = {kind: [] for kind in KINDS}
+    for kind, fid in order:
         if kind:
-            group = groups[kind]
-            group[0].append(fid)
-            group[1].append(getattr(feature, kind))
-    payloads = _feature_payloads(sum(len(fids) for fids, _ in groups.values()), feature_data)
+            ids_of[kind].append(fid)
+    shapes = read.shapes
+    lane_ids = ids_of["lane"]
+    lanes = dict(zip(lane_ids, build(Lane, lane_ids, shapes["lane"], *read.lane_scalars, read.entry_lanes,
+                                     read.exit_lanes, *_transpose(read.links, 4)), strict=True))
+    road_lines = dict(zip(ids_of["road_line"], build(RoadLine, ids_of["road_line"], read.types["road_line"],
+                                                      shapes["road_line"]), strict=True))
+    road_edges = dict(zip(ids_of["road_edge"], build(RoadEdge, ids_of["road_edge"], read.types["road_edge"],
+                                                      shapes["road_edge"]), strict=True))
+    polygons = {kind: dict(zip(ids_of[kind], build(PolygonFeature, ids_of[kind], shapes[kind]), strict=True))
+                for kind in POLYGON_KINDS}
+    signs = [features[i].stop_sign for i, kind in enumerate(read.kinds) if kind == "stop_sign"]
+    stop_signs = {fid: StopSign(fid, tuple(msg.lane), np.array(_XYZ(msg.position)))
+                  for fid, msg in zip(ids_of["stop_sign"], signs, strict=True)}
+    return lanes, road_lines, road_edges, stop_signs, polygons, order
+
+
+def _map_payloads(features, feature_data: Message) -> MapPayloads:
+    """`native_readers.map_features`, read from the parsed features and the bulk readers of `wire_readers`."""
+    kinds = list(map(_FEATURE_KIND, features))
+    messages: dict[str, list] = {kind: [] for kind in KINDS}
+    for feature, kind in zip(features, kinds, strict=True):
+        if kind:
+            messages[kind].append(getattr(feature, kind))
+    payloads = _feature_payloads(sum(map(len, messages.values())), feature_data)
     if payloads is None:
-        payloads = {kind: [msg.SerializeToString() for msg in msgs] for kind, (_, msgs) in groups.items()}
+        payloads = {kind: [msg.SerializeToString() for msg in msgs] for kind, msgs in messages.items()}
     # Points are read in bulk, then handed out by kind.
-    points = [getattr(msg, _SHAPES[kind][0]) for kind in _SHAPES for msg in groups[kind][1]]
+    points = [getattr(msg, _SHAPES[kind][0]) for kind in _SHAPES for msg in messages[kind]]
     lines = polylines([blob for kind in _SHAPES for blob in payloads[kind]],
-                       [_SHAPES[kind][1] for kind in _SHAPES for _ in groups[kind][0]], list(map(len, points)))
+                       [_SHAPES[kind][1] for kind in _SHAPES for _ in messages[kind]], list(map(len, points)))
     if lines is None:
         lines = list(map(_points, points))
-    ends = list(accumulate(len(groups[kind][0]) for kind in _SHAPES))
+    ends = list(accumulate(len(messages[kind]) for kind in _SHAPES))
     shapes = {kind: lines[a:b] for kind, a, b in zip(_SHAPES, [0, *ends], ends, strict=False)}
-
-    lane_ids, lane_msgs = groups["lane"]
+    lane_msgs = messages["lane"]
     tails = lane_tails(payloads["lane"])
     entries, exits, links = tails if tails is not None else (
         [tuple(msg.entry_lanes) for msg in lane_msgs], [tuple(msg.exit_lanes) for msg in lane_msgs], None)
     if links is None:
         links = list(map(_lane_links, lane_msgs))
-    scalars = _transpose(list(map(_LANE_SCALARS, lane_msgs)), 3)
-    lanes = dict(zip(lane_ids, build(Lane, lane_ids, shapes["lane"], *scalars, entries, exits, *_transpose(links, 4)),
-                     strict=True))
-    line_ids, line_msgs = groups["road_line"]
-    road_lines = dict(zip(line_ids, build(RoadLine, line_ids, [m.type for m in line_msgs], shapes["road_line"]),
-                          strict=True))
-    edge_ids, edge_msgs = groups["road_edge"]
-    road_edges = dict(zip(edge_ids, build(RoadEdge, edge_ids, [m.type for m in edge_msgs], shapes["road_edge"]),
-                          strict=True))
-    polygons = {kind: dict(zip(groups[kind][0], build(PolygonFeature, groups[kind][0], shapes[kind]), strict=True))
-                for kind in POLYGON_KINDS}
-    stop_signs = {fid: StopSign(fid, tuple(msg.lane), np.array(_XYZ(msg.position)))
-                  for fid, msg in zip(*groups["stop_sign"], strict=True)}
-    return lanes, road_lines, road_edges, stop_signs, polygons, order
+    return MapPayloads([kind or "" for kind in kinds], list(map(_ID, features)), shapes,
+                       _transpose(list(map(_LANE_SCALARS, lane_msgs)), 3),
+                       {kind: [m.type for m in messages[kind]] for kind in ("road_line", "road_edge")},
+                       entries, exits, links)
 
 
 def _map_issues(lanes: dict[int, Lane], stop_signs: dict[int, StopSign]) -> list[str]:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 from collections import deque
 from collections.abc import Sequence
-from dataclasses import fields
+from dataclasses import dataclass, fields
 from itertools import accumulate, compress, repeat
 from operator import attrgetter
 from typing import TypeVar
@@ -64,7 +64,7 @@ def build_tuples(cls: type[T], *columns: Sequence) -> list[T]:
     return list(map(tuple.__new__, repeat(cls), zip(*columns, strict=True)))
 
 
-def _split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
+def split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
     """``items`` cut into consecutive tuples of ``counts`` items each."""
     ends = list(accumulate(counts))
     return list(map(tuple(items).__getitem__, map(slice, [0, *ends], ends)))  # slices of a tuple are tuples
@@ -113,6 +113,21 @@ VIEWS = _views({
 _WIRE = {FieldDescriptor.TYPE_DOUBLE: (1, "<f8"), FieldDescriptor.TYPE_FLOAT: (5, "<f4"),
          FieldDescriptor.TYPE_BOOL: (0, "u1")}
 _PAYLOAD_SIZE = {"<f8": 8, "<f4": 4, "u1": 1}
+
+
+@dataclass(frozen=True)
+class MapPayloads:
+    """What the typed conversion takes from the map features: kind ("" where unset) and id of each, in record
+    order; the rest in record order within each kind."""
+
+    kinds: list[str]
+    ids: list[int]
+    shapes: dict[str, list[np.ndarray]]  # kind → (P, 3) float64 points of each feature
+    lane_scalars: list[list]  # [types, speed limits, interpolating]
+    types: dict[str, list[int]]  # road_line / road_edge → type of each
+    entry_lanes: list[tuple[int, ...]]
+    exit_lanes: list[tuple[int, ...]]
+    links: list[tuple[tuple, tuple, tuple, tuple]]  # `decode._lane_links` of each lane
 
 
 def key(message: type[Message], field: str, wire_type: int) -> int:
@@ -387,12 +402,12 @@ def _link_messages(messages: Sequence[bytes], num_neighbors: int) -> list[LaneNe
         return None
     values, firsts = tokens
     boundaries = len(messages) - num_neighbors
-    split = int(firsts[num_neighbors]) if boundaries else len(values)
-    heads, own = firsts[:num_neighbors], values[split:]
-    if (split % 10 or (heads % 10).any() or len(own) != 8 * boundaries
-            or (firsts[num_neighbors:] - split != 8 * np.arange(boundaries)).any()):
+    heads_end = int(firsts[num_neighbors]) if boundaries else len(values)
+    heads, own = firsts[:num_neighbors], values[heads_end:]
+    if (heads_end % 10 or (heads % 10).any() or len(own) != 8 * boundaries
+            or (firsts[num_neighbors:] - heads_end != 8 * np.arange(boundaries)).any()):
         return None
-    rows, heads = values[:split].reshape(-1, 10), heads // 10
+    rows, heads = values[:heads_end].reshape(-1, 10), heads // 10
     nested = np.ones(len(rows), bool)
     nested[heads] = False
     head_values = rows[heads, 1::2].view(np.int64)
@@ -406,7 +421,7 @@ def _link_messages(messages: Sequence[bytes], num_neighbors: int) -> list[LaneNe
         return None
     inner = len(rows) - len(heads)
     segment_counts = (np.diff(np.append(heads, len(rows))) - 1).tolist()
-    neighbors = build_tuples(LaneNeighbor, *head_values.T.tolist(), _split(segments[:inner], segment_counts))
+    neighbors = build_tuples(LaneNeighbor, *head_values.T.tolist(), split(segments[:inner], segment_counts))
     return neighbors + segments[inner:]
 
 
@@ -454,7 +469,7 @@ def lane_tails(blobs: Sequence[bytes]) -> tuple[list[tuple], list[tuple], list[t
     read = _link_messages(kept, int(counts[:2 * lanes].sum()))
     if read is None:
         return (*refs, None)
-    parts = _split(read, counts.tolist())
+    parts = split(read, counts.tolist())
     return (*refs, list(zip(parts[:lanes], parts[lanes:2 * lanes], parts[2 * lanes:3 * lanes], parts[3 * lanes:],
                             strict=True)))
 
