@@ -1,8 +1,9 @@
 """Bulk readers of a Scenario record in C: track states, map features, lane links, signal reports.
 
 `converters.womd._wire` (built from _wire.c where a C compiler is at hand) walks the protobuf wire format of the
-record's own bytes: `spans` finds the payloads of chosen length-delimited fields, `fields` reads chosen scalar
-fields of many messages into arrays, `varints` reads repeated int64 fields, packed or not. Field numbers and
+record's own bytes: `spans` finds the payloads of chosen length-delimited fields, `counts` how many entries of a
+field each message holds, `fields` reads chosen scalar fields of many messages (or of the entries of a field in
+them) into arrays, `varints` reads repeated int64 fields, packed or not. Field numbers and
 value kinds come from the generated descriptors. Each reader returns what its `converters.womd.wire_readers`
 counterpart (or the field-by-field reader) returns, or None where the C walk meets a layout it does not read as
 the parser would (then the caller reads that part the other ways). Where the module is not built, `AVAILABLE`
