@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 import torch
 
@@ -104,6 +105,40 @@ def test_pairs_of_draws_per_group_without_replacement_and_skips_dropped_groups()
     torch.testing.assert_close(adv, expected[pairs[:, 1]])
     everything, _ = pairs_of([kept], None, torch.Generator().manual_seed(0))
     assert everything.shape == (20, 3)  # 0: all G × K
+
+
+def test_agent_credit_gates_each_cav_row_on_its_own_rewards() -> None:
+    from types import SimpleNamespace
+
+    from scorp_sumo.posttrain.update import pairs_of
+
+    chain = torch.zeros(1, 4, 6, 3, 1, 2)  # G = 4, K = 5, A = 3 rows
+    own = np.array([[0.0, 0.5, 0.0], [0.1, 0.5, 0.0], [0.2, 0.5, 0.0], [0.3, 0.5, 0.0]])  # (G, A)
+    # Row 0 spreads (σ ≈ 0.11 > std2: normalised), row 1 is flat (dropped), row 2 is no CAV.
+    group = SimpleNamespace(chain=chain, rewards=own.mean(1), agent_rewards=own,
+                            agents=torch.tensor([[True, True, False]]))
+    pairs, adv = pairs_of([group], (0.03, 0.06), torch.Generator().manual_seed(0), credit="agent")
+    assert pairs.shape == (20, 3) and adv.shape == (20, 3)
+    expected, _ = group_advantages(torch.tensor(own[:, 0], dtype=torch.float32))
+    torch.testing.assert_close(adv[:, 0], expected[pairs[:, 1]])
+    assert (adv[:, 1:] == 0).all()
+    flat = SimpleNamespace(chain=chain, rewards=own.mean(1), agent_rewards=own[:, [1, 1, 2]],
+                           agents=torch.tensor([[True, True, True]]))
+    assert len(pairs_of([flat], (0.03, 0.06), torch.Generator(), credit="agent")[0]) == 0  # no row kept
+    with pytest.raises(ValueError, match="credit must be one of"):
+        pairs_of([group], None, torch.Generator(), credit="team")
+
+
+def test_agent_rewards_go_to_each_cavs_scene_row() -> None:
+    from scorp_sumo.metrics import Reward, RewardConfig
+    from scorp_sumo.posttrain.rollout import agent_rewards
+
+    terms = {"collision": np.array([[0.0, -2.0]]), "offroad": np.array([[-4.0, 0.0]]),
+             "efficiency": np.array([[10.0, 20.0]]), "kinematics": np.zeros((1, 2))}  # (G = 1, A_cav = 2)
+    reward = Reward(np.zeros(1), terms, np.ones((1, 2), bool))
+    # Scene rows are snapshot agents [5, 1, 0, 7]: CAV 1 in row 1, CAV 0 in row 2 (2 CAVs).
+    out = agent_rewards(reward, RewardConfig(), np.array([5, 1, 0, 7]), 2, 4, horizon=10)
+    np.testing.assert_allclose(out, [[0.0, (8 * -2.0 + 4 * 20.0) / 10, (-4.0 + 4 * 10.0) / 10, 0.0]])
 
 
 def test_likelihood_scale_is_per_cav_control_dimension() -> None:

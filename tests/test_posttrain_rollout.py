@@ -99,6 +99,41 @@ def test_one_update_moves_the_policy_toward_the_better_candidate(bundle: Path) -
     assert all(torch.equal(p, state[n]) for n, p in planner.model.named_parameters())
 
 
+def test_agent_credit_moves_each_cav_toward_its_own_better_candidate(bundle: Path) -> None:
+    import copy
+
+    from scorp_sumo.posttrain.update import update_epoch
+
+    planner, env = _planner_and_env(bundle)
+    reference = copy.deepcopy(planner).eval()
+    k = planner.config.diffusion_steps
+    try:
+        env.reset(seed=0)
+        group, _ = rollout_step(env, planner, torch.Generator().manual_seed(0), candidates=4, horizon_steps=40)
+    finally:
+        env.close()
+    cav_rows = group.agents[0].numpy()
+    rows = np.flatnonzero(cav_rows).tolist()
+    assert len(rows) >= 2 and group.agent_rewards.shape == (4, len(cav_rows))
+    assert not group.agent_rewards[:, ~cav_rows].any() and group.agent_rewards[:, cav_rows].any()
+    # Opposite preferences for two CAV rows: the first prefers candidate 0, the second candidate 1, others flat.
+    own = np.zeros_like(group.agent_rewards)
+    own[:, rows[0]], own[:, rows[-1]] = [1.0, 0.0, 0.5, 0.5], [0.0, 1.0, 0.5, 0.5]
+    group.agent_rewards = own
+
+    def row_logp(p: Planner, c: int, row: int) -> float:
+        with torch.no_grad():
+            cand, pos = torch.full((1, k), c), torch.arange(k)[None]
+            return float(p.transition_log_prob(group.context, group.chain, cand, pos, group.agents,
+                                               per_agent=True)[0, :, row].sum())
+
+    before = [row_logp(planner, 0, r) - row_logp(planner, 1, r) for r in (rows[0], rows[-1])]
+    optimizer = torch.optim.AdamW(planner.model.parameters(), lr=1e-4, weight_decay=0.0)
+    update_epoch(planner, reference, [group], optimizer, torch.Generator().manual_seed(0), gate=None, credit="agent")
+    after = [row_logp(planner, 0, r) - row_logp(planner, 1, r) for r in (rows[0], rows[-1])]
+    assert after[0] > before[0] and after[1] < before[1]  # each row toward its own better candidate
+
+
 def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path: Path) -> None:
     from scorp_sumo.cli import main
 

@@ -95,14 +95,15 @@ class Planner(nn.Module):
 
     def transition_log_prob(self, context: SceneContext, chain: torch.Tensor, candidate: torch.Tensor,
                             position: torch.Tensor, agents: torch.Tensor,
-                            encoding: SceneEncoding | None = None) -> torch.Tensor:
+                            encoding: SceneEncoding | None = None, per_agent: bool = False) -> torch.Tensor:
         """Log-likelihood (B, P) of P sampled (candidate, chain position) transitions per scene under the
         current weights, with grad, summed over the agents in ``agents`` (B, A) bool (the controlled, valid
         ones: the policy's actions). chain (B, G, K+1, A, T_p, 2); candidate, position (B, P) long.
         ``encoding``: the scene encoded by these weights already (``model.encode(context.trimmed())``), to share
-        it between calls."""
+        it between calls. ``per_agent``: (B, P, A), each agent's own (0 outside ``agents``), not summed."""
         enc = self.model.encode(context.trimmed()) if encoding is None else encoding
         log_p = self.diffusion.transition_log_prob(self._denoise(enc, context.agent_valid.shape[1]), chain,
                                                    candidate, position,
                                                    self.config.logprob_sigma_min)  # (B, P, A)
-        return (log_p * agents[:, None].to(log_p.dtype)).sum(-1)  # (B, P)
+        masked = log_p * agents[:, None].to(log_p.dtype)  # (B, P, A)
+        return masked if per_agent else masked.sum(-1)  # (B, P, A) or (B, P)

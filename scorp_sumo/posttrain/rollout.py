@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from scorp_sumo.metrics import Reward, fast_planning_reward
+from scorp_sumo.metrics import Reward, RewardConfig, fast_planning_reward
 from scorp_sumo.planner import Planner
 from scorp_sumo.scene import SceneContext, cav_plans
 from scorp_sumo.sim.cosim import Snapshot
@@ -45,6 +45,7 @@ class Group:
     agree: bool | None = None  # whether the other reward mode picked the same best candidate (None: not checked)
     seconds: dict[str, float] = dataclasses.field(default_factory=dict)  # sample, branch, reward, execute
     terms: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)  # term -> (G,) per agent-step, unweighted
+    agent_rewards: np.ndarray | None = None  # (G, A) each CAV row's own R_ENV (0 in other rows)
 
 
 def step_rates(reward: Reward, horizon: int) -> dict[str, np.ndarray]:
@@ -52,6 +53,17 @@ def step_rates(reward: Reward, horizon: int) -> dict[str, np.ndarray]:
     ``horizon`` steps / horizon (collision -0.1: the CAVs overlap something at 10 % of their steps)."""
     count = np.maximum(reward.agent_valid.sum(-1), 1)  # (G,)
     return {k: (v * reward.agent_valid).sum(-1) / count / horizon for k, v in reward.terms.items()}
+
+
+def agent_rewards(reward: Reward, weights: RewardConfig, chosen: np.ndarray, num_cavs: int, rows: int,
+                  horizon: int) -> np.ndarray:
+    """Each CAV's own R_ENV (G, ``rows``) in its scene row (row a is snapshot agent chosen[a]; CAVs are the
+    first ``num_cavs``): its per-step weighted terms over the horizon; 0 in the other rows."""
+    per_agent = sum(weights.weight(k) * v for k, v in reward.terms.items()) / horizon  # (G, A_cav)
+    out = np.zeros((per_agent.shape[0], rows))
+    cav_rows = np.flatnonzero(chosen[:rows] < num_cavs)
+    out[:, cav_rows] = per_agent[:, chosen[cav_rows]]
+    return out
 
 
 def fast_rewards(env: ScorpEnv, snap: Snapshot, plans: np.ndarray) -> Reward:
@@ -114,8 +126,9 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     result = env.follow(plans[best, :, : cfg.exec_steps])
     lap("execute")
     agents = ctx.agent_valid & ctx.agent_controlled  # (1, A)
+    own = agent_rewards(scored, env.config.reward, chosen, n, agents.shape[1], plans.shape[2])  # (G, A)
     return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, seconds,
-                 step_rates(scored, plans.shape[2])), result
+                 step_rates(scored, plans.shape[2]), own), result
 
 
-__all__ = ["REWARD_MODES", "Group", "fast_rewards", "rollout_step", "step_rates"]
+__all__ = ["REWARD_MODES", "Group", "agent_rewards", "fast_rewards", "rollout_step", "step_rates"]

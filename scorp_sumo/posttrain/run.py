@@ -36,7 +36,7 @@ from scorp_sumo.evaluate.scenarios import resolve_scenarios
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
 from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
-from scorp_sumo.posttrain.update import LIKELIHOODS, update_epoch
+from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, update_epoch
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 from scorp_sumo.sim.fork import available_cpus
@@ -87,6 +87,9 @@ class PostTrainConfig:
     likelihood: str = field(default="sum", metadata={
         "help": "sum: the joint log-likelihood of a transition over the CAVs' controls, the scale the clip range "
                 "and beta are meant for; mean: per control dimension (as DDPO / Flow-GRPO)"})
+    credit: str = field(default="scene", metadata={
+        "help": "scene: every CAV's transition weighed by the group advantage of the scene's R_ENV (the paper's); "
+                "agent: each CAV's own transition by the advantage of its own R_ENV, gated per CAV"})
     sample_sigma_min: float = field(default=0.2, metadata={"help": "lower clamp of the sampling std"})
     grad_clip: float = field(default=1.0, metadata={"help": "gradient-norm clip"})
     alarm_factor: float = field(default=5.0, metadata={
@@ -130,6 +133,8 @@ class PostTrainConfig:
             raise ValueError("PostTrainConfig.candidates must be >= 2 (a group needs a spread)")
         if self.reward not in REWARD_MODES:
             raise ValueError(f"PostTrainConfig.reward must be one of {REWARD_MODES}, got {self.reward!r}")
+        if self.credit not in CREDITS:
+            raise ValueError(f"PostTrainConfig.credit must be one of {CREDITS}, got {self.credit!r}")
         if self.likelihood not in LIKELIHOODS:
             raise ValueError(f"PostTrainConfig.likelihood must be one of {LIKELIHOODS}, got {self.likelihood!r}")
         if self.dpo_beta <= 0 or self.awr_temperature <= 0 or self.awr_max_weight <= 0 or self.demo_steps_every < 0:
@@ -319,7 +324,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             updating = time.perf_counter()
             stats = update_epoch(planner, reference, groups, optimizer, generator, config.batch_size, config.beta,
                                  clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group,
-                                 config.kl_max)
+                                 config.kl_max, config.credit)
             update_seconds = time.perf_counter() - updating
             rewards = np.concatenate([g.rewards for g in groups])
             dropped, raw, normalised = gate_counts(groups, gate)

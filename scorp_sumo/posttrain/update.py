@@ -13,6 +13,13 @@ joint KL; ``"mean"`` divides by the number of those controls, as DDPO and Flow-G
 Measured on the small preset (15 iterations, seed 0, 18 closed-loop episodes on the training scenarios):
 "mean" drove the planner faster and into more collisions (CR 2.8 → 11.1 %, AS 10.6 → 13.3 m/s), "sum"
 did not (CR 0.0 %, AS 10.8 m/s).
+
+Credit: ``credit="scene"`` (the paper's) weighs a pair's joint transition by its candidate's advantage of
+the scene's R_ENV; ``"agent"`` makes each kept CAV row's transition a sample of its own, with that row's
+log-likelihoods and the advantage of its own R_ENV (`Group.agent_rewards`), gated per row. Measured
+(scripts/posttrain_experiment.py, 15 iterations, seeds 0-2, 30 held-out windows each): "agent" CR 14.2 %,
+OR 48.6 %; "scene" CR 13.9 %, OR 50.6 %; the pre-trained planner CR 14.4 %, OR 48.6 %: neither moves the
+held-out figures beyond the spread between seeds in that budget.
 """
 
 from __future__ import annotations
@@ -28,14 +35,27 @@ from scorp_sumo.posttrain.loss import CLIP, KL_MAX, vggrpo_loss
 from scorp_sumo.posttrain.rollout import Group
 from scorp_sumo.scene import SceneContext
 
+CREDITS = ("scene", "agent")
+
 
 def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None, generator: torch.Generator,
-             per_group: int = 0) -> tuple[torch.Tensor, torch.Tensor]:
+             per_group: int = 0, credit: str = "scene") -> tuple[torch.Tensor, torch.Tensor]:
     """Every (group, candidate, chain position) of the groups the gate keeps, or ``per_group`` of each drawn
-    without replacement (0: all G × K), shuffled: (N, 3) long, and the advantage of each (N,)."""
+    without replacement (0: all G × K), shuffled: (N, 3) long, and the advantage of each: (N,) of the scene's
+    R_ENV (``credit="scene"``, the paper's), or (N, A) of each CAV row's own R_ENV, gated per row (``"agent"``:
+    a row the gate drops, or no CAV row, has advantage 0 and takes no part in the loss; a group is kept while
+    one of its rows is)."""
+    if credit not in CREDITS:
+        raise ValueError(f"credit must be one of {CREDITS}, got {credit!r}")
     rows, advantages = [], []
     for i, group in enumerate(groups):
-        adv, kept = group_advantages(torch.as_tensor(group.rewards, dtype=torch.float32), gate)  # (G,), ()
+        if credit == "scene":
+            adv, kept = group_advantages(torch.as_tensor(group.rewards, dtype=torch.float32), gate)  # (G,), ()
+        else:
+            own = torch.as_tensor(group.agent_rewards, dtype=torch.float32).T  # (A, G)
+            adv, kept_rows = group_advantages(own, gate)  # (A, G), (A,)
+            kept_rows &= group.agents[0]
+            adv, kept = (adv * kept_rows[:, None]).T, kept_rows.any()  # (G, A), ()
         if not bool(kept):
             continue
         g, k = group.chain.shape[1], group.chain.shape[2] - 1
@@ -80,11 +100,12 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
                  generator: torch.Generator, batch_size: int = 16, beta: float = 0.1,
                  clip: tuple[float, float] = CLIP, gate: tuple[float, float] | None = GATE,
                  grad_clip: float = 1.0, likelihood: str = "sum", pairs_per_group: int = 0,
-                 kl_max: float = KL_MAX) -> list[dict[str, float]]:
+                 kl_max: float = KL_MAX, credit: str = "scene") -> list[dict[str, float]]:
     """One pass over the kept pairs (all, or ``pairs_per_group`` drawn per group) in mini-batches of
     ``batch_size``; one optimiser step each. Returns the logged figures per step (loss, surrogate, kl,
-    clip_fraction, grad_norm, pairs)."""
-    pairs, advantages = pairs_of(groups, gate, generator, pairs_per_group)
+    clip_fraction, grad_norm, pairs). ``credit="agent"``: each CAV row's transition is a sample of its own, its
+    ratio and KL from its own log-likelihood, its advantage from its own R_ENV (see `pairs_of`)."""
+    pairs, advantages = pairs_of(groups, gate, generator, pairs_per_group, credit)
     weights = policy.diffusion.step_weights()  # (K,) chain order
     dims = policy.config.plan_steps * 2
     log = []
@@ -96,16 +117,32 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
         chain = torch.cat([g.chain[:, c] for g, c in zip(mine, cand, strict=True)])[:, None]  # (P, 1, K+1, A, T_p, 2)
         agents = torch.cat([g.agents for g in mine])  # (P, A)
         first = torch.zeros_like(pos)  # (P, 1): the one candidate of each row
-        scale = torch.tensor([likelihood_scale(g.agents[0], dims, likelihood) for g in mine])  # (P,)
-        logp = scale * policy.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
-        with torch.no_grad():
-            logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
-        logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
-                                        for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
-        loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, weights[batch[:, 2]], beta, clip, kl_max)
+        step_weights = weights[batch[:, 2]]  # (P,)
+        if credit == "scene":
+            scale = torch.tensor([likelihood_scale(g.agents[0], dims, likelihood) for g in mine])  # (P,)
+            logp = scale * policy.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
+            with torch.no_grad():
+                logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
+            logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
+                                            for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
+        else:  # one sample per kept CAV row of each pair
+            taking = adv != 0  # (P, A): the kept CAV rows (a kept row's advantage is 0 only by chance)
+            if not bool(taking.any()):
+                continue
+            scale = 1.0 / dims if likelihood == "mean" else 1.0
+            logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, per_agent=True)[:, 0]
+            with torch.no_grad():
+                logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents,
+                                                                 per_agent=True)[:, 0]  # (P, A)
+            logp_old = scale * torch.stack([g.log_probs[0, c, int(k)]
+                                            for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P, A)
+            logp, logp_ref, logp_old = logp[taking], logp_ref[taking], logp_old[taking]  # (S,)
+            step_weights = step_weights[:, None].expand_as(taking)[taking]
+            adv = adv[taking]
+        loss, stats = vggrpo_loss(logp, logp_old, logp_ref, adv, step_weights, beta, clip, kl_max)
         grad_norm = optimizer_step(policy, optimizer, loss, grad_clip, f"VG-GRPO mini-batch {start // batch_size}")
         log.append({"loss": float(loss.detach()), **stats, "grad_norm": grad_norm, "pairs": len(batch)})
     return log
 
 
-__all__ = ["LIKELIHOODS", "likelihood_scale", "pairs_of", "update_epoch"]
+__all__ = ["CREDITS", "LIKELIHOODS", "likelihood_scale", "pairs_of", "update_epoch"]
