@@ -323,8 +323,9 @@ def test_reward_orders_candidates_and_respects_weights():
     assert r.terms["offroad"][2, 1] < 0 and r.terms["offroad"][0].sum() == 0
     np.testing.assert_allclose(r.terms["efficiency"][0], [40.0, 40.0])  # 1 m per step / s_max 1 m, 40 steps
     np.testing.assert_allclose(r.terms["efficiency"][1, 0], 20.0)  # 20 m of progress
-    expected = (8 * r.terms["collision"] + r.terms["offroad"] + 4 * r.terms["efficiency"]).mean(axis=-1) / 40
-    np.testing.assert_allclose(r.total, expected)
+    expected = (8 * r.terms["collision"] + r.terms["offroad"] + 4 * r.terms["efficiency"]) / 40  # (G, A)
+    np.testing.assert_allclose(r.per_agent, expected)  # each agent's own R_ENV
+    np.testing.assert_allclose(r.total, expected.mean(axis=-1))
     half = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
                                 RewardConfig(s_max=2.0, safe_progress=False))
     np.testing.assert_allclose(half.terms["efficiency"], r.terms["efficiency"] / 2)  # proportional to distance

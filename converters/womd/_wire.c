@@ -125,8 +125,8 @@ static void release_views(Py_buffer *data, Py_buffer *starts, Py_buffer *ends) {
 
 /* Calls each(i, k, payload start, payload end, ctx) for every length-delimited entry of a listed field (k: its
  * place in the list) of each message i; counts them. -1 where a message is malformed or a listed field has
- * another wire type. */
-typedef void (*EntryFn)(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx);
+ * another wire type, or where ``each`` returns 0. */
+typedef int (*EntryFn)(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx);
 
 static Py_ssize_t walk_entries(const Py_buffer *data, const Py_buffer *starts, const Py_buffer *ends,
                                const int8_t index_of[64], EntryFn each, void *ctx) {
@@ -144,7 +144,7 @@ static Py_ssize_t walk_entries(const Py_buffer *data, const Py_buffer *starts, c
             int k = number < 64 ? index_of[number] : -1;
             if (k < 0) continue;
             if (wire_type != 2) return -1;
-            if (each) each(i, k, a - base, b - base, ctx);
+            if (each && !each(i, k, a - base, b - base, ctx)) return -1;
             found++;
         }
     }
@@ -156,12 +156,13 @@ typedef struct {
     Py_ssize_t n;
 } SpanOut;
 
-static void put_span(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx) {
+static int put_span(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx) {
     SpanOut *out = ctx;
     out->starts[out->n] = a;
     out->ends[out->n] = b;
     out->parents[out->n] = i;
     out->which[out->n++] = k;
+    return 1;
 }
 
 /* spans(data, starts, ends, fields) -> (starts, ends, parents, which) as int64 bytes, or None.
@@ -196,22 +197,24 @@ done:
     return result;
 }
 
-static void count_entry(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx) {
+static int count_entry(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx) {
     (void)k, (void)a, (void)b;
     ((int64_t *)ctx)[i]++;
+    return 1;
 }
 
 /* counts(data, starts, ends, field) -> int64 bytes, or None: how many entries of the length-delimited field
  * ``field`` each message data[starts[i]:ends[i]] holds. */
 static PyObject *counts(PyObject *self, PyObject *args) {
-    PyObject *data_obj, *starts_obj, *ends_obj, *field_obj;
+    PyObject *data_obj, *starts_obj, *ends_obj;
     Py_buffer data, starts, ends;
+    unsigned int field;
+    if (!PyArg_ParseTuple(args, "OOOI", &data_obj, &starts_obj, &ends_obj, &field)) return NULL;
+    if (field == 0 || field >= 64) return PyErr_Format(PyExc_ValueError, "field numbers 1..63 only, got %u", field);
     int8_t index_of[64];
-    if (!PyArg_ParseTuple(args, "OOOO", &data_obj, &starts_obj, &ends_obj, &field_obj)) return NULL;
-    PyObject *fields_obj = PyTuple_Pack(1, field_obj);
-    int ok = fields_obj && field_table(fields_obj, index_of);
-    Py_XDECREF(fields_obj);
-    if (!ok || !message_views(data_obj, starts_obj, ends_obj, &data, &starts, &ends)) return NULL;
+    memset(index_of, -1, sizeof index_of);
+    index_of[field] = 0;
+    if (!message_views(data_obj, starts_obj, ends_obj, &data, &starts, &ends)) return NULL;
     PyObject *out = PyBytes_FromStringAndSize(NULL, starts.len);
     if (out) {
         memset(PyBytes_AS_STRING(out), 0, starts.len);
@@ -285,6 +288,21 @@ static int read_message(Column *const by_number[64], const uint8_t *p, const uin
     return 1;
 }
 
+typedef struct {
+    Column *const *by_number;
+    const uint8_t *base;
+    int64_t *held; /* entries read per message */
+    int64_t row;   /* the next row */
+} NestedRead;
+
+static int read_entry(Py_ssize_t i, int k, Py_ssize_t a, Py_ssize_t b, void *ctx) {
+    NestedRead *read = ctx;
+    const uint8_t *base = read->base;
+    (void)k;
+    read->held[i]++;
+    return read_message(read->by_number, base + a, base + b, read->row++);
+}
+
 /* fields(data, starts, ends, rows, spec, outs, nested=0) -> True (nested: int64 bytes), or None.
  *
  * Reads the scalar fields of each message data[starts[i]:ends[i]] into row rows[i] (rows None: row i). With
@@ -344,30 +362,12 @@ static PyObject *fields(PyObject *self, PyObject *args) {
     if (nested) {
         found = PyBytes_FromStringAndSize(NULL, n * 8);
         if (!found) goto release;
-        int64_t *held = (int64_t *)PyBytes_AS_STRING(found), row = 0;
-        for (Py_ssize_t i = 0; ok && i < n; i++) {
-            held[i] = 0;
-            if (s[i] < 0 || e[i] < s[i] || e[i] > data.len) {
-                ok = 0;
-                break;
-            }
-            Cursor c = {base + s[i], base + e[i]};
-            while (c.p < c.end) {
-                uint32_t number;
-                int wire_type;
-                const uint8_t *a, *b;
-                if (!next_field(&c, &number, &wire_type, &a, &b)) {
-                    ok = 0;
-                    break;
-                }
-                if (number != nested) continue;
-                if (wire_type != 2 || !read_message(by_number, a, b, row++)) {
-                    ok = 0;
-                    break;
-                }
-                held[i]++;
-            }
-        }
+        NestedRead read = {by_number, base, (int64_t *)PyBytes_AS_STRING(found), 0};
+        memset(read.held, 0, n * 8);
+        int8_t index_of[64];
+        memset(index_of, -1, sizeof index_of);
+        index_of[nested] = 0;
+        ok = walk_entries(&data, &starts, &ends, index_of, read_entry, &read) >= 0;
     } else {
         for (Py_ssize_t i = 0; ok && i < n; i++) {
             int64_t row = r ? r[i] : i;

@@ -25,7 +25,6 @@ import numpy as np
 from google.protobuf.message import DecodeError, Message
 
 from converters.errors import RecordError
-from converters.womd import native_readers
 from converters.womd.native_readers import lane_state_table as native_lane_state_table
 from converters.womd.native_readers import map_features as native_map_features
 from converters.womd.native_readers import state_table as native_state_table
@@ -156,7 +155,7 @@ def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
             raise ValueError(f"track {track.id} has {len(track.states)} states, scenario has {num_steps} timestamps")
     columns = None
     if proto.tracks and num_steps:
-        columns = native_state_table(data, len(proto.tracks), num_steps) if native_readers.AVAILABLE else None
+        columns = native_state_table(data, len(proto.tracks), num_steps)
         if columns is None:
             columns = state_table(data, len(proto.tracks), num_steps)
     if columns is None:
@@ -167,7 +166,7 @@ def _tracks(proto: pb.Scenario, data: bytes, num_steps: int) -> Tracks:
 
 def _signals(proto: pb.Scenario, data: bytes, blobs: Sequence[bytes], num_steps: int) -> SignalTable:
     """Signal reports by step and lane: lanes in order of first report, the last report of a lane in a step."""
-    reports = native_lane_state_table(data) if native_readers.AVAILABLE else None
+    reports = native_lane_state_table(data)
     if reports is None:
         reports = lane_state_table(blobs)
     lanes, states, points = _lane_state_rows(proto) if reports is None else reports
@@ -287,7 +286,7 @@ def _map_features(proto: pb.Scenario, data: bytes, feature_data: Message) -> tup
         dict[str, dict[int, PolygonFeature]], list[tuple[str, int]]]:
     """Lanes, road lines, road edges, stop signs, polygons by kind, and the (kind, id) order of the record."""
     features = proto.map_features
-    read = native_map_features(data) if native_readers.AVAILABLE else None
+    read = native_map_features(data)
     if read is None:
         read = _map_payloads(features, feature_data)
     order = list(zip(read.kinds, read.ids, strict=True))

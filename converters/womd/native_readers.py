@@ -6,8 +6,8 @@ field each message holds, `fields` reads chosen scalar fields of many messages (
 them) into arrays, `varints` reads repeated int64 fields, packed or not. Field numbers and
 value kinds come from the generated descriptors. Each reader returns what its `converters.womd.wire_readers`
 counterpart (or the field-by-field reader) returns, or None where the C walk meets a layout it does not read as
-the parser would (then the caller reads that part the other ways). Where the module is not built, `AVAILABLE`
-(or that of a stale build) is False and the readers are not called.
+the parser would (then the caller reads that part the other ways), and also where the module is not built (or
+is a stale build): then `AVAILABLE` is False.
 """
 
 from __future__ import annotations
@@ -26,6 +26,7 @@ from converters.womd.wire_readers import (
     MapPayloads,
     build_tuples,
     split,
+    split_array,
 )
 
 try:
@@ -90,12 +91,12 @@ def _points(data: bytes, starts: np.ndarray, ends: np.ndarray, field: int) -> tu
         return None
     counts = _i64(counts)
     out = np.zeros((int(counts.sum()), 3), np.float64)
-    plan = tuple((number, "d", 0, 0, k, 3) for k, (number, _, _) in enumerate(_POINT))
-    return None if _wire.fields(data, starts, ends, None, plan, (out,), field) is None else (out, counts)
+    return None if _wire.fields(data, starts, ends, None, _POINT_PLAN, (out,), field) is None else (out, counts)
 
 
 _WHOLE = np.zeros(1, np.int64)
-_POINT = _spec(pb.MapPoint.DESCRIPTOR, "xyz")
+# A MapPoint's x, y, z into columns 0, 1, 2 of one (R, 3) float64 output.
+_POINT_PLAN = tuple((number, "d", 0, 0, k, 3) for k, (number, _, _) in enumerate(_spec(pb.MapPoint.DESCRIPTOR, "xyz")))
 
 
 def _top(data: bytes, field: str) -> tuple[np.ndarray, np.ndarray] | None:
@@ -111,7 +112,7 @@ _STATE = _spec(pb.ObjectState.DESCRIPTOR, STATE_FIELDS)
 
 def state_table(data: bytes, num_tracks: int, num_steps: int) -> list[np.ndarray] | None:
     """`wire_readers.state_table`: an (N, S) array per `STATE_FIELDS` field."""
-    tracks = _top(data, "tracks")
+    tracks = _top(data, "tracks") if AVAILABLE else None
     if tracks is None or len(tracks[0]) != num_tracks:
         return None
     read = _columns(data, *tracks, _STATE, num_tracks * num_steps, _number(pb.Track, "states"))
@@ -127,7 +128,7 @@ _LANE_STATE = _spec(pb.TrafficSignalLaneState.DESCRIPTOR, ("lane", "state"))
 
 def lane_state_table(data: bytes) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
     """`wire_readers.lane_state_table`: (lane, state, stop point) of every signal report, steps in order."""
-    steps = _top(data, "dynamic_map_states")
+    steps = _top(data, "dynamic_map_states") if AVAILABLE else None
     reports = None if steps is None else _spans(data, *steps, _number(pb.DynamicMapState, "lane_states"))
     if reports is None:
         return None
@@ -137,8 +138,7 @@ def lane_state_table(data: bytes) -> tuple[np.ndarray, np.ndarray, np.ndarray] |
         return None
     # A report's stop point entries merge, as the parser merges them: each is read into its report's row.
     points = np.zeros((len(reports[0]), 3), np.float64)
-    plan = tuple((number, "d", 0, 0, k, 3) for k, (number, _, _) in enumerate(_POINT))
-    if _wire.fields(data, stops[0], stops[1], stops[2], plan, (points,)) is None:
+    if _wire.fields(data, stops[0], stops[1], stops[2], _POINT_PLAN, (points,)) is None:
         return None
     return columns[0][0], columns[0][1].astype(np.int8), points
 
@@ -164,7 +164,7 @@ _SEGMENT = _spec(pb.BoundarySegment.DESCRIPTOR, ("lane_start_index", "lane_end_i
 def map_features(data: bytes) -> MapPayloads | None:
     """The map features of the record; None unless each holds at most one entry of its oneof (the parser merges
     a repeated entry into the first and lets a later one of another kind replace it)."""
-    features = _top(data, "map_features")
+    features = _top(data, "map_features") if AVAILABLE else None
     found = None if features is None else _spans(data, *features, *_KIND_FIELDS)
     ids = None if found is None else _columns(data, *features, _FEATURE_ID)
     if ids is None or (np.diff(found[2]) == 0).any():
@@ -191,12 +191,6 @@ def map_features(data: bytes) -> MapPayloads | None:
                       for values, owners in refs)
     return MapPayloads(kinds, ids[0][0].tolist(), shapes, [column.tolist() for column in lane_scalars[0]],
                        {kind: column[0][0].tolist() for kind, column in types.items()}, entries, exits, links)
-
-
-def split_array(rows: np.ndarray, counts: np.ndarray) -> list[np.ndarray]:
-    """``rows`` cut into consecutive views of ``counts`` rows each."""
-    bounds = np.cumsum(counts).tolist()
-    return [rows[a:b] for a, b in zip([0, *bounds], bounds, strict=False)]
 
 
 def _lane_links(data: bytes, starts: np.ndarray, ends: np.ndarray) -> list[tuple] | None:

@@ -70,6 +70,12 @@ def split(items: Sequence[T], counts: Sequence[int]) -> list[tuple[T, ...]]:
     return list(map(tuple(items).__getitem__, map(slice, [0, *ends], ends)))  # slices of a tuple are tuples
 
 
+def split_array(rows: np.ndarray, counts: Sequence[int]) -> list[np.ndarray]:
+    """``rows`` cut into consecutive views of ``counts`` rows each."""
+    bounds = np.cumsum(counts).tolist()
+    return [rows[a:b] for a, b in zip([0, *bounds], bounds, strict=False)]
+
+
 def _views(specs: dict[str, tuple[type[Message], dict[str, str | None]]]) -> dict[str, type[Message]]:
     """Message classes that read chosen fields of WOMD messages as their wire bytes, located by the C parser.
 
@@ -337,8 +343,7 @@ def polylines(blobs: Sequence[bytes], keys: Sequence[int], counts: Sequence[int]
     x = entries["x"]
     points = as_strided(x, (len(x), 3), (x.strides[0], _POINT_ENTRY.fields["y"][1] - _POINT_ENTRY.fields["x"][1]),
                         writeable=False).copy()
-    bounds = np.cumsum(per_message).tolist()
-    return [points[a:b] for a, b in zip([0, *bounds], bounds, strict=False)]
+    return split_array(points, per_message)
 
 
 # LaneNeighbor and BoundarySegment are made of varints only (keys, values, lengths). Fully set, they are

@@ -64,6 +64,7 @@ class Reward:
     total: np.ndarray  # (G,) R_ENV per candidate (per-step mean over the horizon)
     terms: dict[str, np.ndarray]  # term → (G, A) unweighted per-agent sums over the horizon (penalties <= 0)
     agent_valid: np.ndarray  # (G, A) bool: agents in the average (valid at some step 1..H)
+    per_agent: np.ndarray  # (G, A) each agent's own R_ENV (per-step mean of its weighted terms)
 
 
 def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: np.ndarray, bg_boxes: np.ndarray,
@@ -96,7 +97,7 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     agent_valid = step_valid.any(axis=-1)
     count = agent_valid.sum(axis=-1)
     total = np.where(count > 0, (per_agent * agent_valid).sum(axis=-1) / np.maximum(count, 1), 0.0)
-    return Reward(total, terms, agent_valid)
+    return Reward(total, terms, agent_valid, per_agent)
 
 
 def fast_planning_reward(ctrl_states: np.ndarray, ctrl_size: np.ndarray, ctrl_valid: np.ndarray,

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from scorp_sumo.metrics import Reward, RewardConfig, fast_planning_reward
+from scorp_sumo.metrics import Reward, fast_planning_reward
 from scorp_sumo.planner import Planner
 from scorp_sumo.scene import SceneContext, cav_plans
 from scorp_sumo.sim.cosim import Snapshot
@@ -55,14 +55,12 @@ def step_rates(reward: Reward, horizon: int) -> dict[str, np.ndarray]:
     return {k: (v * reward.agent_valid).sum(-1) / count / horizon for k, v in reward.terms.items()}
 
 
-def agent_rewards(reward: Reward, weights: RewardConfig, chosen: np.ndarray, num_cavs: int, rows: int,
-                  horizon: int) -> np.ndarray:
+def agent_rewards(reward: Reward, chosen: np.ndarray, num_cavs: int, rows: int) -> np.ndarray:
     """Each CAV's own R_ENV (G, ``rows``) in its scene row (row a is snapshot agent chosen[a]; CAVs are the
-    first ``num_cavs``): its per-step weighted terms over the horizon; 0 in the other rows."""
-    per_agent = sum(weights.weight(k) * v for k, v in reward.terms.items()) / horizon  # (G, A_cav)
-    out = np.zeros((per_agent.shape[0], rows))
+    first ``num_cavs``); 0 in the other rows."""
+    out = np.zeros((reward.per_agent.shape[0], rows))
     cav_rows = np.flatnonzero(chosen[:rows] < num_cavs)
-    out[:, cav_rows] = per_agent[:, chosen[cav_rows]]
+    out[:, cav_rows] = reward.per_agent[:, chosen[cav_rows]]
     return out
 
 
@@ -126,7 +124,7 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     result = env.follow(plans[best, :, : cfg.exec_steps])
     lap("execute")
     agents = ctx.agent_valid & ctx.agent_controlled  # (1, A)
-    own = agent_rewards(scored, env.config.reward, chosen, n, agents.shape[1], plans.shape[2])  # (G, A)
+    own = agent_rewards(scored, chosen, n, agents.shape[1])  # (G, A)
     return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, seconds,
                  step_rates(scored, plans.shape[2]), own), result
 

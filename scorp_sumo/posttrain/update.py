@@ -129,7 +129,7 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
             taking = adv != 0  # (P, A): the kept CAV rows (a kept row's advantage is 0 only by chance)
             if not bool(taking.any()):
                 continue
-            scale = 1.0 / dims if likelihood == "mean" else 1.0
+            scale = likelihood_scale(torch.ones(1, dtype=torch.bool), dims, likelihood)  # one CAV's controls
             logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, per_agent=True)[:, 0]
             with torch.no_grad():
                 logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents,
