@@ -6,17 +6,18 @@ redundant work, see `scorp_sumo.planner.model.RelativeAttention`) divided by the
 large float32 matmul give the time the matmul work alone would take; the ratio measured / bound
 says how far from compute-bound the rest (attention glue, gathers, small ops) is. Every figure is
 printed with 1 and with 2 threads. Then the post-training likelihood call: peak memory (resident set
-growth, in a forked child) of log-likelihood + backward for a mini-batch of B = 16 sampled
-(candidate, denoising step) pairs of the paper preset, against all G × K transitions of the chain.
+growth in a fresh process, planning's own peak left out) of log-likelihood + backward for a mini-batch of
+B = 16 sampled (candidate, denoising step) pairs of the paper preset, against all G × K transitions.
 
-    python scripts/bench_planner.py [--presets small paper] [--candidates 10] [--repeats 3] [--threads 1 2]
+With --compile, each preset is timed again through `Planner.compile` (torch.compile of the sampling
+denoiser; its first, compiling call is left out of the timing) against the same bound.
+
+    python scripts/bench_planner.py [--presets small paper] [--candidates 10] [--repeats 3] [--threads 1 2] [--compile]
 """
 
 from __future__ import annotations
 
 import argparse
-import os
-import resource
 import subprocess
 import sys
 import time
@@ -75,13 +76,21 @@ def likelihood_memory(candidates: int, pairs: int, mode: str) -> float:
     g = torch.Generator().manual_seed(1)
     candidate = torch.randint(0, candidates, (1, pairs), generator=g)
     position = torch.randint(0, cfg.diffusion_steps, (1, pairs), generator=g)
-    with open("/proc/self/statm") as f:
-        start = int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+    with open("/proc/self/clear_refs", "w") as f:  # the peak so far (planning's) must not count: reset it
+        f.write("5")
+    start = resident_mb("VmRSS")
     if mode == "pairs":
         planner.transition_log_prob(ctx, out.chain, candidate, position, agents).sum().backward()
     else:
         planner.chain_log_prob(ctx, out.chain).sum().backward()
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024 - start
+    return resident_mb("VmHWM") - start
+
+
+def resident_mb(field: str) -> float:
+    """VmRSS (now) or VmHWM (peak since the last reset) of this process, MB."""
+    with open("/proc/self/status") as f:
+        line = next(line for line in f if line.startswith(field + ":"))
+    return int(line.split()[1]) / 1024
 
 
 def memory_report(candidates: int, pairs: int) -> None:
@@ -103,6 +112,7 @@ def main() -> None:
     parser.add_argument("--train-batch", type=int, default=16)
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--pairs", type=int, default=16, help="sampled pairs of the likelihood mini-batch")
+    parser.add_argument("--compile", action="store_true", help="also time each preset through Planner.compile")
     parser.add_argument("--memory-probe", choices=["pairs", "full"], help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.memory_probe:  # the child of memory_report
@@ -125,12 +135,21 @@ def run(args: argparse.Namespace) -> None:
 
         def plan(planner: Planner = planner, ctx=ctx) -> None:
             planner.plan(ctx, args.candidates, torch.Generator().manual_seed(0))
-        seconds = timed(plan, 1 if name == "paper" else args.repeats)
+        repeats = 1 if name == "paper" else args.repeats
+        seconds = timed(plan, repeats)
         work = flops(plan)
         bound = work / rate
         print(f"{name}: plan B=1 G={args.candidates} A={cfg.num_agents} T_p={cfg.plan_steps} K={cfg.diffusion_steps}: "
               f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP -> matmul bound {bound * 1e3:.0f} ms, "
               f"measured/bound {seconds / bound:.1f}")
+        if args.compile:
+            planner.compile()
+            tick = time.perf_counter()
+            plan()  # compiles
+            first = time.perf_counter() - tick
+            seconds = timed(plan, repeats)
+            print(f"{name}: compiled (first call {first:.0f} s): {seconds * 1e3:.0f} ms, measured/bound "
+                  f"{seconds / bound:.1f}")
     cfg = get_preset("small")
     planner = Planner(cfg)
     batches = SyntheticSceneDataset(cfg, args.train_batch, args.repeats + 1)

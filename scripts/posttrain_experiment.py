@@ -13,9 +13,11 @@ Closed loop: the planner drives the CAVs for 8 s, one plan per second; for each 
 and seed s's post-trained checkpoint drive the same --episodes held-out episodes with evaluation seed s;
 CR / OR / AS / ADE are the episode means of each, and the table gives mean ± std over the seeds (the
 same on two episodes of each training scenario, to see whether the objective moves the metrics). The
-ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from seed
-0 and reads each log: the fraction of groups dropped / raw / normalised, the grad-norm maximum and
-median, and the collapse alarms. Figures go to OUT/experiment.json (or OUT/ablation.json).
+training runs use 480 pairs per update step at lr 1e-4 (--extra; the paper's 16 at 1e-5 hardly moves the
+policy in a CPU budget: see scorp_sumo/posttrain/update.py). The ablation runs --ablation-iterations
+iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from seed 0 and reads each log: the fraction
+of groups dropped / raw / normalised, the grad-norm maximum and median, and the collapse alarms. Figures go
+to OUT/experiment.json (or OUT/ablation.json).
 """
 
 from __future__ import annotations
@@ -132,7 +134,8 @@ def main() -> None:
     parser.add_argument("--episodes", type=int, default=12, help="held-out closed-loop episodes per seed")
     parser.add_argument("--ablation", action="store_true", help="run the gate ablation instead")
     parser.add_argument("--ablation-iterations", type=int, default=5)
-    parser.add_argument("--extra", type=shlex.split, default=shlex.split("--pairs-per-group 40"),
+    parser.add_argument("--extra", type=shlex.split,
+                        default=shlex.split("--pairs-per-group 40 --batch-size 480 --lr 1e-4"),
                         help="further `scorp train` options, one string (default: %(default)s)")
     args = parser.parse_args()
     torch.set_num_threads(2)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from scorp_sumo.sim.fork import ForkError, fork_map, reap
+from scorp_sumo.sim.fork import ForkError, fork_map, reap, trim_heap
 
 
 @pytest.mark.parametrize("workers", [1, 2, 3])
@@ -72,3 +72,20 @@ def test_a_process_that_only_simulates_does_not_load_torch() -> None:
             "print('torch' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_trim_heap_returns_freed_memory_so_forks_stay_cheap() -> None:
+    # Many mid-sized tensors freed after a backward stay mapped by glibc's allocator (the heap a later fork
+    # must copy page tables for); trim_heap hands them back.
+    torch = pytest.importorskip("torch")
+
+    def resident_mb() -> float:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * os.sysconf("SC_PAGE_SIZE") / 2**20
+
+    start = resident_mb()
+    tensors = [torch.randn(500, 500, requires_grad=True) for _ in range(400)]  # ~400 MB with their grads
+    sum((t * 2).sum() for t in tensors).backward()
+    del tensors
+    trim_heap()
+    assert resident_mb() - start < 150

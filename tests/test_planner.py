@@ -245,3 +245,40 @@ def test_padding_slots_are_skipped_without_changing_plans() -> None:
     valid = ctx.agent_valid[:, None, None, :, None, None]
     assert ((out.chain - chain).abs() * valid).max() < 1e-4
     assert ((out.log_probs - log_probs).abs() * ctx.agent_valid[:, None, None]).max() < 1e-3
+
+
+def test_every_step_modulation_tables_denoise_as_the_per_call_modulation(context) -> None:
+    # encode(every_step=True) precomputes the AdaLN modulation of all K steps (what planning uses); a batch of
+    # candidates at different steps must get the same predictions as the per-call path, and so must one step.
+    planner = perturbed()
+    model = planner.model
+    b, a = context.agent_valid.shape
+    noisy = torch.randn(b, 4, a, TINY.plan_steps, 2, generator=torch.Generator().manual_seed(1))
+    mixed = torch.tensor([[1, 7, 7, TINY.diffusion_steps]]).expand(b, -1)  # (B, G)
+    with torch.no_grad():
+        tables, per_call = model.encode(context, every_step=True), model.encode(context)
+        assert tables.modulation is not None and per_call.modulation is None
+        assert tables.modulation[0].shape == (b, TINY.diffusion_steps, a, 6 * TINY.dim)
+        for step in (mixed, torch.full((b, 4), 3)):
+            torch.testing.assert_close(model.denoise(tables, noisy, step), model.denoise(per_call, noisy, step),
+                                       atol=1e-5, rtol=1e-4)
+        # The tables are indexed by step: a wrong row would change the prediction.
+        assert (model.denoise(tables, noisy, torch.full((b, 4), 3))
+                - model.denoise(per_call, noisy, torch.full((b, 4), 4))).abs().max() > 1e-3
+
+
+def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context) -> None:
+    # torch.compile'd sampling (Planner.compile) must give the eager plans, and keep doing so after the
+    # weights change in place (an optimiser step): they are inputs of the compiled graph, not constants.
+    eager, compiled = perturbed(), perturbed().compile()
+    for _ in range(2):
+        a = eager.plan(context, 3, torch.Generator().manual_seed(5), return_chain=True)
+        b = compiled.plan(context, 3, torch.Generator().manual_seed(5), return_chain=True)
+        assert (a.states - b.states).abs().max() < 1e-4
+        assert (a.log_probs - b.log_probs).abs().max() < 1e-3
+        with torch.no_grad():
+            for p, q in zip(eager.parameters(), compiled.parameters(), strict=True):
+                noise = torch.randn_like(p) * 0.05
+                p.add_(noise)
+                q.add_(noise)
+    assert (a.states - perturbed().plan(context, 3, torch.Generator().manual_seed(5)).states).abs().max() > 1e-3

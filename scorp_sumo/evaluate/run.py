@@ -49,6 +49,9 @@ class EvaluateConfig:
     replan_every: int = field(default=10, metadata={"help": "T_a: steps executed between decisions, every row"})
     workers: int = field(default=1, metadata={"help": "worker processes (one SUMO each); 1 runs in this process"})
     ray: bool = field(default=False, metadata={"help": "run the workers as Ray actors (ray must be installed)"})
+    compile: bool = field(default=False, metadata={
+        "help": "plan through torch.compile (Planner.compile): faster planning after a first, compiling call in "
+                "each worker; needs a C++ compiler"})
 
     def __post_init__(self) -> None:
         if not self.planner:
@@ -69,13 +72,14 @@ def row_names(specs: tuple[str, ...]) -> list[str]:
     return [stem if stems.count(stem) == 1 else spec for stem, spec in zip(stems, specs, strict=True)]
 
 
-_PLANNERS: dict[str, Planner] = {}  # a worker's checkpoints, loaded once each
+_PLANNERS: dict[tuple[str, bool], Planner] = {}  # a worker's checkpoints, loaded (and compiled) once each
 
 
-def _planner(path: str) -> Planner:
-    if path not in _PLANNERS:
-        _PLANNERS[path] = Planner.from_checkpoint(path)
-    return _PLANNERS[path]
+def _planner(path: str, compiled: bool = False) -> Planner:
+    if (path, compiled) not in _PLANNERS:
+        planner = Planner.from_checkpoint(path)
+        _PLANNERS[path, compiled] = planner.compile() if compiled else planner
+    return _PLANNERS[path, compiled]
 
 
 @dataclass(frozen=True)
@@ -86,12 +90,13 @@ class EvaluateEpisode:
     planners: tuple[str, ...]
     replan_every: int
     threads: int = 0  # torch threads in a worker process (0: leave as is)
+    compiled: bool = False  # plan through torch.compile
 
     def __call__(self, sim: CoSim, job: Job) -> dict[str, Any]:
         if self.threads:
             torch.set_num_threads(self.threads)
         spec = self.planners[job.option("planner")]
-        driver, planner = (spec, None) if spec in BASELINES else ("planner", _planner(spec))
+        driver, planner = (spec, None) if spec in BASELINES else ("planner", _planner(spec, self.compiled))
         metrics = drive_episode(sim, driver, planner, job.seed, self.replan_every)
         return {"values": metrics.values, "counts": metrics.counts, "cavs": len(sim.cav_ids),
                 "selection": sim.selection_note, "lost": sim.lost_cavs}
@@ -174,7 +179,8 @@ def evaluate(config: EvaluateConfig, sim: SimConfig = SimConfig(), progress: boo
     if skipped:
         notes.append(f"log: not run on the {skipped // config.seeds} plain .sumocfg scenario(s), which have no log")
     episode = EvaluateEpisode(config.planner, config.replan_every,
-                              threads=max(1, available_cpus() // config.workers) if config.workers > 1 else 0)
+                              threads=max(1, available_cpus() // config.workers) if config.workers > 1 else 0,
+                              compiled=config.compile)
     from tqdm import tqdm
 
     with _open_pool(config, sim) as pool, tqdm(total=len(jobs), desc="episodes", unit="ep", file=sys.stderr,
@@ -209,7 +215,7 @@ def evaluate(config: EvaluateConfig, sim: SimConfig = SimConfig(), progress: boo
              f"--out {config.out}", f"--seeds {config.seeds}", f"--first-seed {config.first_seed}",
              f"--replan-every {config.replan_every}", f"--background {sim.background}",
              f"--episode-seconds {sim.episode_seconds:g}", f"--cav-selection {sim.cav_selection}",
-             f"--max-cavs {sim.max_cavs}"]),
+             f"--max-cavs {sim.max_cavs}", *(["--compile"] if config.compile else [])]),
     }
 
     def fill(folder: Path) -> None:

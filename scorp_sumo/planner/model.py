@@ -252,38 +252,31 @@ class DenoiserBlock(nn.Module):
         self.mlp = mlp(dim, 4 * dim, dim)
         self.modulation = nn.Sequential(nn.SiLU(), nn.Linear(dim, 6 * dim)) if adaln else None
 
-    def forward(self, x: torch.Tensor, cond: Conditioning, mask: torch.Tensor,
+    def forward(self, x: torch.Tensor, mod: torch.Tensor | None, mask: torch.Tensor,
                 rel_kv: tuple[torch.Tensor, torch.Tensor] | None,
                 scene_kv: tuple[torch.Tensor, torch.Tensor] | None) -> torch.Tensor:
-        """x (B, G, A, D); self-attention when scene_kv is None (rel_kv from `RelativeAttention.relative_cache`),
-        else cross-attention to the cached scene (`RelativeAttention.scene_cache`)."""
-        if self.modulation is not None:
-            mod = cond.apply(self.modulation)  # (B, G or 1, A, 6D)
+        """x (B, G, A, D), mod (B, G or 1, A, 6D) this block's AdaLN modulation (None without AdaLN);
+        self-attention when scene_kv is None (rel_kv from `RelativeAttention.relative_cache`), else
+        cross-attention to the cached scene (`RelativeAttention.scene_cache`)."""
+        if mod is not None:
             shift1, scale1, gate1, shift2, scale2, gate2 = mod.chunk(6, dim=-1)
             h = modulate(self.norm1(x), shift1, scale1)  # (B, G, A, D)
         else:
             h = self.norm1(x)
         a = self.attn.self_attend(h, rel_kv, mask) if scene_kv is None else self.attn.cached(h, scene_kv, mask)
-        if self.modulation is None:
+        if mod is None:
             x = x + a
             return x + self.mlp(self.norm2(x))  # (B, G, A, D)
         x = x + gate1 * a
         return x + gate2 * self.mlp(modulate(self.norm2(x), shift2, scale2))  # (B, G, A, D)
 
 
-@dataclass
-class Conditioning:
-    """AdaLN conditioning per distinct diffusion step: it depends on (step, agent) only, so modulation layers
-    run once per step present, not once per candidate, and are gathered (or broadcast) to the candidates."""
-
-    by_step: torch.Tensor  # (B, U, A, D) for the U distinct steps
-    which: torch.Tensor | None  # (B, G) index into U per candidate; None when U = 1 (broadcast over G)
-
-    def apply(self, layer: nn.Module) -> torch.Tensor:
-        out = layer(self.by_step)  # (B, U, A, E)
-        if self.which is None:
-            return out  # (B, 1, A, E)
-        return out[torch.arange(out.shape[0], device=out.device)[:, None], self.which]  # (B, G, A, E)
+def per_candidate(table: torch.Tensor, which: torch.Tensor | None) -> torch.Tensor:
+    """A modulation table (B, U, A, E) over the U distinct steps -> (B, G, A, E) per candidate (which (B, G)
+    index into U), or (B, 1, A, E) broadcast over G when which is None (one step for all)."""
+    if which is None:
+        return table
+    return table[torch.arange(table.shape[0], device=table.device)[:, None], which]
 
 
 @dataclass
@@ -298,6 +291,9 @@ class SceneEncoding:
     cross_mask: torch.Tensor  # (B, 1, A, K)
     rel_kv: list[tuple[torch.Tensor, torch.Tensor] | None]  # per self block: RelativeAttention.relative_cache
     scene_kv: list[tuple[torch.Tensor, torch.Tensor] | None]  # per cross block: RelativeAttention.scene_cache
+    # AdaLN modulation of every step 1..K per modulated layer (blocks, then the final norm), (B, K, A, E):
+    # a plan's K denoising calls need them all, so they are one matmul per layer instead of K (`step_modulations`).
+    modulation: list[torch.Tensor] | None = None
 
 
 class Denoiser(nn.Module):
@@ -344,6 +340,12 @@ class Denoiser(nn.Module):
             agent_tokens=tokens[:, None, :a], agent_speed=ctx.agent_speed[:, None], road=road[:, None],
             self_mask=self_mask[:, None], cross_mask=cross_mask[:, None], rel_kv=rel_kv, scene_kv=scene_kv)
 
+    def step_modulations(self, road: torch.Tensor, steps: torch.Tensor) -> list[torch.Tensor]:
+        """AdaLN modulation of each modulated layer (the blocks, then the final norm) for diffusion steps (U,)
+        and road features (B, 1, A, D): (B, U, A, E) each."""
+        cond = self.step_mlp(step_embedding(steps, self.cfg.dim))[:, None] + road  # (B, U, A, D)
+        return [block.modulation(cond) for block in self.blocks] + [self.final_modulation(cond)]
+
     def forward(self, enc: SceneEncoding, noisy: torch.Tensor, step: torch.Tensor,
                 normalizer: ControlNormalizer) -> torch.Tensor:
         """noisy normalised controls (B, G, A, T, 2), step (B, G) in 1..K -> clean chunk (B, G, A, T, 2)."""
@@ -353,19 +355,20 @@ class Denoiser(nn.Module):
         feats = torch.cat([states[..., :2] / POS_SCALE, torch.cos(states[..., 2:3]), torch.sin(states[..., 2:3]),
                            states[..., 3:] / SPEED_SCALE, noisy], dim=-1)  # (B, G, A, T, 7)
         steps, which = torch.unique(step, return_inverse=True)  # (U,), (B, G)
-        t_emb = self.step_mlp(step_embedding(steps, self.cfg.dim))  # (U, D)
         x = self.traj_in(feats.flatten(-2)) + self.agent_in(enc.agent_tokens)  # (B, G, A, D)
-        if self.cfg.adaln:
-            cond = Conditioning(t_emb[:, None] + enc.road, None if len(steps) == 1 else which)  # (B, U, A, D)
+        if self.cfg.adaln:  # the modulation depends on (step, agent) only: per distinct step, not per candidate
+            tables = ([m[:, steps - 1] for m in enc.modulation] if enc.modulation is not None
+                      else self.step_modulations(enc.road, steps))  # (B, U, A, E) per layer
+            mods = [per_candidate(t, None if len(steps) == 1 else which) for t in tables]  # (B, G or 1, A, E)
         else:  # ablation: the step enters the tokens; the road only through cross-attention
-            x = x + t_emb[which][..., None, :]  # (B, G, A, D)
-            cond = Conditioning(t_emb[None, :, None], None)  # unused by un-modulated blocks
-        for block, rel_kv, scene_kv in zip(self.blocks, enc.rel_kv, enc.scene_kv, strict=True):
+            x = x + self.step_mlp(step_embedding(steps, self.cfg.dim))[which][..., None, :]  # (B, G, A, D)
+            mods = [None] * (len(self.blocks) + 1)
+        for block, mod, rel_kv, scene_kv in zip(self.blocks, mods[:-1], enc.rel_kv, enc.scene_kv, strict=True):
             mask = enc.self_mask if scene_kv is None else enc.cross_mask
-            x = block(x, cond, mask, rel_kv, scene_kv)  # (B, G, A, D)
+            x = block(x, mod, mask, rel_kv, scene_kv)  # (B, G, A, D)
         h = self.final_norm(x)
-        if self.final_modulation is not None:
-            shift, scale = cond.apply(self.final_modulation).chunk(2, dim=-1)
+        if mods[-1] is not None:
+            shift, scale = mods[-1].chunk(2, dim=-1)
             h = modulate(h, shift, scale)  # (B, G, A, D)
         return self.out(h).unflatten(-1, (-1, 2))  # (B, G, A, T, 2)
 
@@ -404,9 +407,15 @@ class PlannerModel(nn.Module):
         nn.init.zeros_(self.denoiser.out.weight)
         nn.init.zeros_(self.denoiser.out.bias)
 
-    def encode(self, ctx: SceneContext) -> SceneEncoding:
+    def encode(self, ctx: SceneContext, every_step: bool = False) -> SceneEncoding:
+        """The scene for the denoiser; ``every_step``: with the AdaLN modulation of all K steps (for calls that
+        denoise at every step, as planning does; a training step at one random step per sample does not)."""
         tokens, pose, valid = self.encoder(ctx)  # (B, N, D), (B, N, 3), (B, N)
-        return self.denoiser.prepare(ctx, tokens, pose, valid)
+        enc = self.denoiser.prepare(ctx, tokens, pose, valid)
+        if every_step and self.cfg.adaln:
+            steps = torch.arange(1, self.cfg.diffusion_steps + 1, device=tokens.device)  # (K,)
+            enc.modulation = self.denoiser.step_modulations(enc.road, steps)  # (B, K, A, E) per layer
+        return enc
 
     def denoise(self, enc: SceneEncoding, noisy: torch.Tensor, step: torch.Tensor) -> torch.Tensor:
         """(B, G, A, T, 2) noisy, (B, G) steps -> (B, G, A, T, 2) predicted clean normalised chunk."""

@@ -39,7 +39,7 @@ from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
 from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, update_epoch
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
-from scorp_sumo.sim.fork import available_cpus
+from scorp_sumo.sim.fork import available_cpus, trim_heap
 from scorp_sumo.sim.workers import InlinePool, Job, RayWorkerPool, WorkerPool
 from scorp_sumo.train.data import scene_config
 
@@ -91,6 +91,9 @@ class PostTrainConfig:
         "help": "scene: every CAV's transition weighed by the group advantage of the scene's R_ENV (the paper's); "
                 "agent: each CAV's own transition by the advantage of its own R_ENV, gated per CAV"})
     sample_sigma_min: float = field(default=0.2, metadata={"help": "lower clamp of the sampling std"})
+    compile: bool = field(default=False, metadata={
+        "help": "vggrpo: sample the rollouts through torch.compile (Planner.compile; the update stays eager): "
+                "faster sampling after a first, compiling call in each worker; needs a C++ compiler"})
     grad_clip: float = field(default=1.0, metadata={"help": "gradient-norm clip"})
     alarm_factor: float = field(default=5.0, metadata={
         "help": "collapse alarm when grad norm or KL exceeds this multiple of its median over the last "
@@ -184,7 +187,8 @@ class EpisodeRollout:
     steps: int  # simulation steps executed
 
 
-_PLANNERS: dict[str, Planner] = {}  # a worker's planner, built once per architecture; weights loaded per episode
+_PLANNERS: dict[tuple[str, bool], Planner] = {}  # a worker's planner, built once per architecture (and compile
+# setting); weights loaded per episode
 
 
 @dataclass(frozen=True)
@@ -198,9 +202,10 @@ class RolloutEpisode:
     threads: int = 0  # torch threads in a worker process (0: leave as is)
 
     def policy(self) -> Planner:
-        key = json.dumps(self.planner["config"], sort_keys=True)
+        key = (json.dumps(self.planner["config"], sort_keys=True), self.config.compile)
         if key not in _PLANNERS:
-            _PLANNERS[key] = Planner(PlannerConfig.from_dict(self.planner["config"])).eval()
+            planner = Planner(PlannerConfig.from_dict(self.planner["config"])).eval()
+            _PLANNERS[key] = planner.compile() if self.config.compile else planner
         planner = _PLANNERS[key]
         planner.model.load_state_dict(self.planner["model"])
         planner.model.normalizer = ControlNormalizer.from_dict(self.planner["normalizer"])
@@ -325,6 +330,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             stats = update_epoch(planner, reference, groups, optimizer, generator, config.batch_size, config.beta,
                                  clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group,
                                  config.kl_max, config.credit)
+            trim_heap()  # the next rollouts fork SUMO branches from this process
             update_seconds = time.perf_counter() - updating
             rewards = np.concatenate([g.rewards for g in groups])
             dropped, raw, normalised = gate_counts(groups, gate)

@@ -20,6 +20,16 @@ log-likelihoods and the advantage of its own R_ENV (`Group.agent_rewards`), gate
 (scripts/posttrain_experiment.py, 15 iterations, seeds 0-2, 30 held-out windows each): "agent" CR 14.2 %,
 OR 48.6 %; "scene" CR 13.9 %, OR 50.6 %; the pre-trained planner CR 14.4 %, OR 48.6 %: neither moves the
 held-out figures beyond the spread between seeds in that budget.
+
+Mini-batch size on a CPU budget. A transition's score (x − μ) / σ² spans the CAVs' T_p × 2 control dimensions,
+almost all of them sampling noise the reward does not depend on; a mini-batch of 16 pairs is mostly that noise,
+and Adam turns it into full-size steps. On 4 fixed scenes (fast reward, 16 groups of 40 pairs per update,
+the expected R_ENV under fixed sampling noise): B = 16 at lr 1e-5 moved it 1.577 → 1.592 in 12 updates, at
+lr 1e-4 it fell to 1.238 in 8; B = 160 at lr 1e-4 raised it steadily, 1.577 → 1.716 in 8. In the closed loop
+(scripts/posttrain_experiment.py's training run, seed 0, 15 iterations): B = 16, lr 1e-5 gave a reward slope
+of −0.011 per iteration; B = 480, lr 1e-4 +0.023 (second half 1.975 against 1.698), +0.47 above the B = 16
+run on the same episodes over the last 8 iterations. On 30 held-out windows it lowered OR (49.2 → 39.2 %)
+and raised speed (AS 8.2 → 9.7 m/s) and CR (14.2 → 21.7 %); with credit "agent" CR 22.5 %, OR 41.7 %.
 """
 
 from __future__ import annotations

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import ctypes
 import gc
 import os
 import pickle
@@ -24,6 +25,14 @@ import traceback
 import warnings
 from collections.abc import Callable
 from typing import Any
+
+
+def trim_heap() -> None:
+    """Give the memory the C allocator holds free back to the OS (glibc's malloc_trim; elsewhere nothing). A
+    fork copies the page tables of the whole resident set: after an update with large mini-batches has left
+    gigabytes free but mapped, every branch fork pays for them (measured: branching 2.5x slower)."""
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
 
 
 class ForkError(RuntimeError):
