@@ -9,8 +9,8 @@ printed with 1 and with 2 threads. Then the post-training likelihood call: peak 
 growth in a fresh process, planning's own peak left out) of log-likelihood + backward for a mini-batch of
 B = 16 sampled (candidate, denoising step) pairs of the paper preset, against all G × K transitions.
 
-With --compile, each preset is timed again through `Planner.compile` (torch.compile of the sampling
-denoiser; its first, compiling call is left out of the timing) against the same bound.
+With --compile, each preset is timed again through `Planner.compile_sampling` (torch.compile of the
+sampling denoiser; its first, compiling call is left out of the timing) against the same bound.
 
     python scripts/bench_planner.py [--presets small paper] [--candidates 10] [--repeats 3] [--threads 1 2] [--compile]
 """
@@ -112,7 +112,8 @@ def main() -> None:
     parser.add_argument("--train-batch", type=int, default=16)
     parser.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     parser.add_argument("--pairs", type=int, default=16, help="sampled pairs of the likelihood mini-batch")
-    parser.add_argument("--compile", action="store_true", help="also time each preset through Planner.compile")
+    parser.add_argument("--compile", action="store_true",
+                        help="also time each preset through Planner.compile_sampling")
     parser.add_argument("--memory-probe", choices=["pairs", "full"], help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.memory_probe:  # the child of memory_report
@@ -143,7 +144,7 @@ def run(args: argparse.Namespace) -> None:
               f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP -> matmul bound {bound * 1e3:.0f} ms, "
               f"measured/bound {seconds / bound:.1f}")
         if args.compile:
-            planner.compile()
+            planner.compile_sampling()
             tick = time.perf_counter()
             plan()  # compiles
             first = time.perf_counter() - tick

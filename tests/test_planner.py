@@ -268,9 +268,9 @@ def test_every_step_modulation_tables_denoise_as_the_per_call_modulation(context
 
 
 def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context) -> None:
-    # torch.compile'd sampling (Planner.compile) must give the eager plans, and keep doing so after the
-    # weights change in place (an optimiser step): they are inputs of the compiled graph, not constants.
-    eager, compiled = perturbed(), perturbed().compile()
+    # torch.compile'd sampling (Planner.compile_sampling) must give the eager plans, and keep doing so after
+    # the weights change in place (an optimiser step): they are inputs of the compiled graph, not constants.
+    eager, compiled = perturbed(), perturbed().compile_sampling()
     for _ in range(2):
         a = eager.plan(context, 3, torch.Generator().manual_seed(5), return_chain=True)
         b = compiled.plan(context, 3, torch.Generator().manual_seed(5), return_chain=True)

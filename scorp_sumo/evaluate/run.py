@@ -50,8 +50,8 @@ class EvaluateConfig:
     workers: int = field(default=1, metadata={"help": "worker processes (one SUMO each); 1 runs in this process"})
     ray: bool = field(default=False, metadata={"help": "run the workers as Ray actors (ray must be installed)"})
     compile: bool = field(default=False, metadata={
-        "help": "plan through torch.compile (Planner.compile): faster planning after a first, compiling call in "
-                "each worker; needs a C++ compiler"})
+        "help": "plan through torch.compile (Planner.compile_sampling): faster planning after a first, "
+                "compiling call in each worker; needs a C++ compiler"})
 
     def __post_init__(self) -> None:
         if not self.planner:
@@ -78,7 +78,7 @@ _PLANNERS: dict[tuple[str, bool], Planner] = {}  # a worker's checkpoints, loade
 def _planner(path: str, compiled: bool = False) -> Planner:
     if (path, compiled) not in _PLANNERS:
         planner = Planner.from_checkpoint(path)
-        _PLANNERS[path, compiled] = planner.compile() if compiled else planner
+        _PLANNERS[path, compiled] = planner.compile_sampling() if compiled else planner
     return _PLANNERS[path, compiled]
 
 

@@ -37,9 +37,9 @@ class Planner(nn.Module):
         self.model = model
         self.diffusion = Diffusion(config.diffusion_steps, config.alpha_bar_min, config.first_noise,
                                    config.denoise_gamma)
-        self._compiled_denoise = None  # set by `compile`; sampling only, the likelihood calls stay eager
+        self._compiled_denoise = None  # set by `compile_sampling`; the likelihood calls stay eager
 
-    def compile(self, **options) -> Planner:
+    def compile_sampling(self, **options) -> Planner:
         """Plan through ``torch.compile`` (``options`` go to it): fused elementwise kernels and no per-operation
         Python, about 1.8x faster planning for the small preset on a CPU (scripts/bench_planner.py --compile),
         after a first call that compiles (~45 s on 2 cores; cached on disk afterwards). Only sampling is
@@ -67,7 +67,7 @@ class Planner(nn.Module):
     def _denoise(self, enc: SceneEncoding, agents: int, sampling: bool = False):
         """The denoiser over the ``agents`` slots of the full batch: the network sees only the slots of the
         trimmed scene encoded in ``enc`` (padding costs nothing); padded slots are predicted as zeros.
-        ``sampling``: through the compiled denoiser where `compile` was called."""
+        ``sampling``: through the compiled denoiser where `compile_sampling` was called."""
         kept = enc.agent_tokens.shape[2]
         network = self._compiled_denoise if sampling and self._compiled_denoise is not None else self.model.denoise
 

@@ -92,8 +92,8 @@ class PostTrainConfig:
                 "agent: each CAV's own transition by the advantage of its own R_ENV, gated per CAV"})
     sample_sigma_min: float = field(default=0.2, metadata={"help": "lower clamp of the sampling std"})
     compile: bool = field(default=False, metadata={
-        "help": "vggrpo: sample the rollouts through torch.compile (Planner.compile; the update stays eager): "
-                "faster sampling after a first, compiling call in each worker; needs a C++ compiler"})
+        "help": "vggrpo: sample the rollouts through torch.compile (Planner.compile_sampling; the update stays "
+                "eager): faster sampling after a first, compiling call in each worker; needs a C++ compiler"})
     grad_clip: float = field(default=1.0, metadata={"help": "gradient-norm clip"})
     alarm_factor: float = field(default=5.0, metadata={
         "help": "collapse alarm when grad norm or KL exceeds this multiple of its median over the last "
@@ -205,7 +205,7 @@ class RolloutEpisode:
         key = (json.dumps(self.planner["config"], sort_keys=True), self.config.compile)
         if key not in _PLANNERS:
             planner = Planner(PlannerConfig.from_dict(self.planner["config"])).eval()
-            _PLANNERS[key] = planner.compile() if self.config.compile else planner
+            _PLANNERS[key] = planner.compile_sampling() if self.config.compile else planner
         planner = _PLANNERS[key]
         planner.model.load_state_dict(self.planner["model"])
         planner.model.normalizer = ControlNormalizer.from_dict(self.planner["normalizer"])
