@@ -126,9 +126,10 @@ def main() -> None:
 
 
 def run(args: argparse.Namespace) -> None:
+    """Every bound uses the matmul rate measured just before its timing: on a shared machine the rate moves
+    by tens of percent within minutes."""
     torch.manual_seed(0)
-    rate = matmul_rate()
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, matmul rate {rate / 1e9:.1f} GFLOP/s")
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads")
     for name in args.presets:
         cfg = get_preset(name)
         planner = Planner(cfg).eval()
@@ -137,20 +138,22 @@ def run(args: argparse.Namespace) -> None:
         def plan(planner: Planner = planner, ctx=ctx) -> None:
             planner.plan(ctx, args.candidates, torch.Generator().manual_seed(0))
         repeats = 1 if name == "paper" else args.repeats
-        seconds = timed(plan, repeats)
         work = flops(plan)
+        rate = matmul_rate()
+        seconds = timed(plan, repeats)
         bound = work / rate
         print(f"{name}: plan B=1 G={args.candidates} A={cfg.num_agents} T_p={cfg.plan_steps} K={cfg.diffusion_steps}: "
-              f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP -> matmul bound {bound * 1e3:.0f} ms, "
-              f"measured/bound {seconds / bound:.1f}")
+              f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP at {rate / 1e9:.1f} GFLOP/s -> matmul bound "
+              f"{bound * 1e3:.0f} ms, measured/bound {seconds / bound:.1f}")
         if args.compile:
             planner.compile_sampling()
             tick = time.perf_counter()
             plan()  # compiles
             first = time.perf_counter() - tick
+            rate = matmul_rate()
             seconds = timed(plan, repeats)
-            print(f"{name}: compiled (first call {first:.0f} s): {seconds * 1e3:.0f} ms, measured/bound "
-                  f"{seconds / bound:.1f}")
+            print(f"{name}: compiled (first call {first:.0f} s): {seconds * 1e3:.0f} ms, at {rate / 1e9:.1f} "
+                  f"GFLOP/s measured/bound {seconds * rate / work:.1f}")
     cfg = get_preset("small")
     planner = Planner(cfg)
     batches = SyntheticSceneDataset(cfg, args.train_batch, args.repeats + 1)
@@ -165,9 +168,10 @@ def run(args: argparse.Namespace) -> None:
         loss.backward()
         optimizer.step()
 
+    work = flops(step)
+    rate = matmul_rate()
     seconds = timed(step, args.repeats)
     data_seconds = timed(lambda: batches[1], args.repeats)
-    work = flops(step)
     print(f"small: pre-training step batch {args.train_batch}: {seconds * 1e3:.0f} ms "
           f"= {args.train_batch / seconds:.1f} samples/s (+ {data_seconds * 1e3:.0f} ms synthetic data), "
           f"{work / 1e9:.2f} GFLOP -> bound {work / rate * 1e3:.0f} ms, measured/bound {seconds * rate / work:.1f}")

@@ -26,10 +26,11 @@ almost all of them sampling noise the reward does not depend on; a mini-batch of
 and Adam turns it into full-size steps. On 4 fixed scenes (fast reward, 16 groups of 40 pairs per update,
 the expected R_ENV under fixed sampling noise): B = 16 at lr 1e-5 moved it 1.577 → 1.592 in 12 updates, at
 lr 1e-4 it fell to 1.238 in 8; B = 160 at lr 1e-4 raised it steadily, 1.577 → 1.716 in 8. In the closed loop
-(scripts/posttrain_experiment.py's training run, seed 0, 15 iterations): B = 16, lr 1e-5 gave a reward slope
-of −0.011 per iteration; B = 480, lr 1e-4 +0.023 (second half 1.975 against 1.698), +0.47 above the B = 16
-run on the same episodes over the last 8 iterations. On 30 held-out windows it lowered OR (49.2 → 39.2 %)
-and raised speed (AS 8.2 → 9.7 m/s) and CR (14.2 → 21.7 %); with credit "agent" CR 22.5 %, OR 41.7 %.
+(scripts/posttrain_experiment.py's training runs, 15 iterations, seeds 0-2), B = 480 at lr 1e-4: reward
+slopes +0.023, +0.013, +0.017 per iteration (B = 16, lr 1e-5: −0.011, −0.010, +0.031; on the same episodes
+B = 480 is +0.31, −0.15, +0.02 above it on average: the episodes' own variety is in both). On 30 held-out
+windows per seed: OR 48.6 ± 0.5 → 39.2 ± 8.3 % (lower for every seed), CR 14.4 ± 0.5 → 19.7 ± 4.9 % (higher
+for the two seeds whose planner got faster, AS 8.2 → 9.7 and 9.0 m/s; equal for the one that got slower, 7.9).
 """
 
 from __future__ import annotations
