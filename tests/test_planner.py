@@ -262,7 +262,7 @@ def test_every_step_modulation_tables_denoise_as_the_per_call_modulation(context
         for step in (mixed, torch.full((b, 4), 3)):
             torch.testing.assert_close(model.denoise(tables, noisy, step), model.denoise(per_call, noisy, step),
                                        atol=1e-5, rtol=1e-4)
-        # The tables are indexed by step: a wrong row would change the prediction.
+        # Neighbouring steps predict differently, so the equality above catches a table row off by one.
         assert (model.denoise(tables, noisy, torch.full((b, 4), 3))
                 - model.denoise(per_call, noisy, torch.full((b, 4), 4))).abs().max() > 1e-3
 

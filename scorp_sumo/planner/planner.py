@@ -41,7 +41,7 @@ class Planner(nn.Module):
 
     def compile_sampling(self, **options) -> Planner:
         """Plan through ``torch.compile`` (``options`` go to it): fused elementwise kernels and no per-operation
-        Python, about 1.8x faster planning for the small preset on a CPU (scripts/bench_planner.py --compile),
+        Python: 1.4-1.8x faster planning for the small preset on a 2-core CPU (scripts/bench_planner.py --compile),
         after a first call that compiles (~45 s on 2 cores; cached on disk afterwards). Only sampling is
         compiled; the log-likelihood calls with gradients stay eager. The weights stay inputs of the compiled
         graph, so updates in place (an optimiser step, load_state_dict) are planned with. Returns self."""

@@ -187,8 +187,8 @@ class EpisodeRollout:
     steps: int  # simulation steps executed
 
 
-_PLANNERS: dict[tuple[str, bool], Planner] = {}  # a worker's planner, built once per architecture (and compile
-# setting); weights loaded per episode
+# A worker's planner, built once per (architecture, compile setting); weights loaded per episode.
+_PLANNERS: dict[tuple[str, bool], Planner] = {}
 
 
 @dataclass(frozen=True)
