@@ -1,23 +1,29 @@
-"""Post-train the shipped `small` checkpoint with VG-GRPO on the bundled training scenarios and compare it
-with the pre-trained one in closed loop on held-out networks; the variance-gate ablation.
+"""Post-train the shipped `small` checkpoint with VG-GRPO on its pre-training networks and compare it with
+the pre-trained one in closed loop on held-out networks; the variance-gate ablation.
 
     python scripts/posttrain_experiment.py [--seeds 0 1 2] [--iterations 15] [--work runs/make_checkpoint]
     python scripts/posttrain_experiment.py --ablation [--ablation-iterations 5]
 
-Training data (`scorp train --data`): the six bundled `networks/sumo/*/*.sumocfg` scenarios, one episode
-of each per iteration (SUMO's random flows and routes, seeded per episode). Held-out: the windows that
-scripts/make_checkpoint.py generated on its held-out networks (netgenerate + randomTrips, never seen in
-pre-training); the script checks by network digest that none shares a network with the training data.
+Training data (`scorp train --data`), --train-data:
+- generated (the default): --train-windows windows (OUT/train_windows, `scorp generate` with seed 2000, two per
+  SUMO run) on the netgenerate networks that scripts/make_checkpoint.py pre-trained on. They are episodes
+  as the held-out ones are: a recorded window, the SDC and its 3 nearest vehicles as CAVs, background
+  driven along the log.
+- bundled: the six `networks/sumo/*/*.sumocfg` scenarios (SUMO's random flows and routes, seeded per
+  episode; the 4 vehicles nearest the network centre as CAVs).
+Held-out: the windows that scripts/make_checkpoint.py generated on its held-out networks (netgenerate +
+randomTrips, never seen in pre-training); the script checks by network digest that none shares a
+network with the training data.
 Every training run is a `scorp train` command line, printed before it runs (a finished run is reused).
 Closed loop: the planner drives the CAVs for 8 s, one plan per second; for each seed s the pre-trained
 and seed s's post-trained checkpoint drive the same --episodes held-out episodes with evaluation seed s;
 CR / OR / AS / ADE are the episode means of each, and the table gives mean ± std over the seeds (the
-same on two episodes of each training scenario, to see whether the objective moves the metrics). The
-training runs use 480 pairs per update step at lr 1e-4 (--extra; the paper's 16 at 1e-5 hardly moves the
-policy in a CPU budget: see scorp_sumo/posttrain/update.py). The ablation runs --ablation-iterations
-iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from seed 0 and reads each log: the fraction
-of groups dropped / raw / normalised, the grad-norm maximum and median, and the collapse alarms. Figures go
-to OUT/experiment.json (or OUT/ablation.json).
+same on --episodes training episodes, to see whether the objective moves the metrics). The
+training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the
+policy in a CPU budget, and 1e-4 moves it too far for some seeds: see scorp_sumo/posttrain/update.py).
+The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
+seed 0 and reads each log: the fraction of groups dropped / raw / normalised, the grad-norm maximum and
+median, and the collapse alarms. Figures go to OUT/experiment.json (or OUT/ablation.json).
 """
 
 from __future__ import annotations
@@ -38,24 +44,38 @@ from converters.bundle_format import write_json
 from scorp_sumo.evaluate import closed_loop_episode
 from scorp_sumo.metrics import aggregate, format_aggregate
 from scorp_sumo.planner import Planner
+from scorp_sumo.train.generate import GenerateConfig, generate
 from scorp_sumo.train.networks import network_split
 
 ROOT = Path(__file__).resolve().parents[1]
-TRAIN = [ROOT / f"networks/sumo/{n}/{n}.sumocfg"
-         for n in ("arterial", "intersection", "merge", "grid_actuated", "random_mixed", "spider_routes")]
+BUNDLED = [ROOT / f"networks/sumo/{n}/{n}.sumocfg"
+           for n in ("arterial", "intersection", "merge", "grid_actuated", "random_mixed", "spider_routes")]
 GATES = ("none", "0.00,0.06", "0.03,0.06", "0.03,0.09")
 METRICS = ("CR", "OR", "AS", "ADE")
 
 
-def train(out: Path, seed: int, iterations: int, init: Path, extra: list[str]) -> Path:
-    """Run (or reuse) one `scorp train`; returns its last.pt."""
+def training_data(args: argparse.Namespace, split: dict) -> tuple[list[Path], list[Path], list[Path]]:
+    """For --train-data: (what `scorp train --data` gets, the training episodes' scenarios, their networks)."""
+    if args.train_data == "bundled":
+        return BUNDLED, BUNDLED, BUNDLED
+    generated = (args.work / "networks").resolve()
+    networks = [Path(r["sumocfg"]) for r in split["train"] if Path(r["sumocfg"]).resolve().is_relative_to(generated)]
+    out = args.out / "train_windows"
+    if not out.is_dir():  # generated under a temporary name, then renamed: a folder there is complete
+        tmp = out.with_name(out.name + ".tmp")
+        generate(networks, tmp, GenerateConfig(windows=args.train_windows, windows_per_run=2, seed=2000, workers=2))
+        tmp.replace(out)
+    return [out], sorted(p for p in out.iterdir() if p.is_dir()), networks
+
+
+def train(out: Path, seed: int, iterations: int, init: Path, data: list[Path], extra: list[str]) -> Path:
+    """Run (or reuse) one `scorp train` (6 episodes per iteration); returns its last.pt."""
     last = out / "last.pt"
     if last.is_file() and torch.load(last, weights_only=True)["iteration"] >= iterations:
         print(f"reusing {last} ({iterations} iterations)")
         return last
-    cmd = ["scorp", "train", "--init", str(init), *(a for c in TRAIN for a in ("--data", str(c))),
-           "--episodes", str(len(TRAIN)), "--iterations", str(iterations), "--seed", str(seed), "--out", str(out),
-           *extra]
+    cmd = ["scorp", "train", "--init", str(init), *(a for d in data for a in ("--data", str(d))),
+           "--episodes", "6", "--iterations", str(iterations), "--seed", str(seed), "--out", str(out), *extra]
     print("$ " + shlex.join(cmd), flush=True)
     subprocess.run(cmd, check=True)
     return last
@@ -71,11 +91,18 @@ def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str,
     return [closed_loop_episode(planner, folder, seed * 1000 + i) for i, folder in enumerate(held)]
 
 
-def experiment(args: argparse.Namespace, held: list[Path]) -> dict:
+def spread(scenarios: list[Path], n: int) -> list[Path]:
+    """n of ``scenarios`` spread over the list (over its networks, as windows are listed by network), cycling
+    where there are fewer."""
+    return [scenarios[i * len(scenarios) // n] for i in range(n)] if len(scenarios) >= n else \
+        [scenarios[i % len(scenarios)] for i in range(n)]
+
+
+def experiment(args: argparse.Namespace, data: list[Path], trained_on: list[Path], held: list[Path]) -> dict:
     """Train every seed, then score pre- and post-trained in closed loop on held-out windows and, beside
-    them, on the training scenarios themselves (two episodes each: is the objective the metrics' one?)."""
-    runs = {s: train(args.out / f"seed{s}", s, args.iterations, args.init, args.extra) for s in args.seeds}
-    results: dict = {"train": [str(c) for c in TRAIN], "held_out": [str(h) for h in held], "seeds": {}}
+    them, on training episodes (is the objective the metrics' one?)."""
+    runs = {s: train(args.out / f"seed{s}", s, args.iterations, args.init, data, args.extra) for s in args.seeds}
+    results: dict = {"train": [str(c) for c in trained_on], "held_out": [str(h) for h in held], "seeds": {}}
     print("mean group reward R_ENV per iteration (rows: seeds)")
     for s, last in runs.items():
         rewards = [r["reward_mean"] for r in log_rows(last.parent)]
@@ -85,7 +112,7 @@ def experiment(args: argparse.Namespace, held: list[Path]) -> dict:
               + f" | first half {np.mean(rewards[:half]):.3f}, second half {np.mean(rewards[half:]):.3f}, "
                 f"slope {slope:+.4f} per iteration")
         results["seeds"][s] = {"reward_mean": rewards, "slope": slope}
-    for where, scenarios in (("held-out", held), ("training", [c for c in TRAIN for _ in range(2)])):
+    for where, scenarios in (("held-out", held), ("training", spread(trained_on, len(held)))):
         per_seed: dict[str, list] = {"pre-trained": [], "post-trained": []}
         for s, last in runs.items():
             for name, ckpt in (("pre-trained", args.init), ("post-trained", last)):
@@ -104,12 +131,12 @@ def experiment(args: argparse.Namespace, held: list[Path]) -> dict:
     return results
 
 
-def ablation(args: argparse.Namespace) -> dict:
+def ablation(args: argparse.Namespace, data: list[Path]) -> dict:
     results = {}
     print(f"gate ablation, seed 0, {args.ablation_iterations} iterations each:")
     for gate in GATES:
         run = args.out / f"gate-{gate.replace(',', '-')}"
-        train(run, 0, args.ablation_iterations, args.init, [*args.extra, "--gate", gate])
+        train(run, 0, args.ablation_iterations, args.init, data, [*args.extra, "--gate", gate])
         rows = log_rows(run)
         groups = sum(r["gate_dropped"] + r["gate_raw"] + r["gate_normalised"] for r in rows)
         frac = {k: sum(r[f"gate_{k}"] for r in rows) / groups for k in ("dropped", "raw", "normalised")}
@@ -132,27 +159,31 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--iterations", type=int, default=15)
     parser.add_argument("--episodes", type=int, default=12, help="held-out closed-loop episodes per seed")
+    parser.add_argument("--train-data", choices=("generated", "bundled"), default="generated",
+                        help="what post-training runs on (see above)")
+    parser.add_argument("--train-windows", type=int, default=48, help="generated training windows")
     parser.add_argument("--ablation", action="store_true", help="run the gate ablation instead")
     parser.add_argument("--ablation-iterations", type=int, default=5)
     parser.add_argument("--extra", type=shlex.split,
-                        default=shlex.split("--pairs-per-group 40 --batch-size 480 --lr 1e-4"),
+                        default=shlex.split("--pairs-per-group 40 --batch-size 480 --lr 5e-5"),
                         help="further `scorp train` options, one string (default: %(default)s)")
     args = parser.parse_args()
     torch.set_num_threads(2)
-    if args.ablation:
-        write_json(args.out / "ablation.json.tmp", ablation(args))
-        (args.out / "ablation.json.tmp").replace(args.out / "ablation.json")
-        return
     split_file = args.work / "split.json"
     if not split_file.is_file():
         sys.exit(f"{split_file}: no split (run scripts/make_checkpoint.py first)")
     split = json.loads(split_file.read_text())
-    network_split(TRAIN, [ROOT / r["sumocfg"] for r in split["held_out"]])  # raises if a network is shared
-    bundles = [args.work / "held_out" / n for n in split["held_out_bundles"]]
-    held = bundles[:: max(1, len(bundles) // args.episodes)][: args.episodes]  # spread over the held-out networks
-    print(f"training: {len(TRAIN)} bundled scenarios; held-out: {len(held)} windows of "
-          f"{len({h.name.split('-')[0] for h in held})} networks disjoint from them by network digest")
-    results = experiment(args, held)
+    data, trained_on, networks = training_data(args, split)
+    network_split(networks, [ROOT / r["sumocfg"] for r in split["held_out"]])  # raises if a network is shared
+    if args.ablation:
+        write_json(args.out / "ablation.json.tmp", ablation(args, data))
+        (args.out / "ablation.json.tmp").replace(args.out / "ablation.json")
+        return
+    held = spread([args.work / "held_out" / n for n in split["held_out_bundles"]], args.episodes)
+    print(f"training: {len(trained_on)} {args.train_data} scenarios on {len(networks)} networks; held-out: "
+          f"{len(held)} windows of {len({h.name.split('-')[0] for h in held})} networks disjoint from them by "
+          "network digest")
+    results = experiment(args, data, trained_on, held)
     write_json(args.out / "experiment.json.tmp", results)
     (args.out / "experiment.json.tmp").replace(args.out / "experiment.json")
 

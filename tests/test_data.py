@@ -3,6 +3,7 @@ in training and in closed loop, and generated bundles replay in the co-simulatio
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -111,6 +112,8 @@ def test_generated_bundles_load_and_replay_exactly(generated: list[Path]) -> Non
         assert t.is_sdc.sum() == 1 and t.valid[t.is_sdc].all() and t.to_predict.sum() >= 2
         assert bundle.signals.tls_states.shape == (91, len(bundle.signals.tls_ids)) and bundle.signals.tls_ids
         assert (t.sumo_id != "").all()
+        ids = {json.loads((folder / name).read_text())["scenario_id"] for name in ("bundle.json", "report.json")}
+        assert ids == {folder.name}  # not the temporary name the bundle was written under
     # Several steps per bundle (10, 30, 50 with 40 planned steps in a 91-step log), then closed loop at k = 10.
     assert [k for _, k in dataset.samples] == [10, 30, 50, 10, 30, 50]
     later = _live(generated[0], dataset, 0, atol=1e-3)

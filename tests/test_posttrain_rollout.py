@@ -161,6 +161,26 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     assert not (tmp_path / "missing").exists()
 
 
+def test_scorp_train_scores_with_the_reward_weights_it_is_given(bundle: Path, tmp_path: Path) -> None:
+    from scorp_sumo.cli import main
+
+    common = ["train", "--data", str(bundle), "--iterations", "1", "--episodes", "1", "--episode-seconds", "2",
+              "--candidates", "3", "--horizon-steps", "20", "--lr", "1e-4", "--gate", "none", "--pairs-per-group", "4"]
+    weights = {"default": (8.0, 1.0, 4.0), "progress only": (0.0, 0.0, 1.0), "safety first": (50.0, 3.0, 0.5)}
+    for name, (wc, wo, we) in weights.items():
+        flags = [] if name == "default" else [
+            "--w-collision", str(wc), "--w-offroad", str(wo), "--w-efficiency", str(we)]
+        assert main([*common, *flags, "--out", str(tmp_path / name)]) == 0
+        (row,) = csv.DictReader((tmp_path / name / "log.csv").open())
+        # R_ENV is linear in its per-agent-step terms, which the log gives unweighted.
+        expected = we * float(row["progress"]) - wo * float(row["offroad_rate"]) - wc * float(row["collision_rate"])
+        assert float(row["reward_mean"]) == pytest.approx(expected, abs=1e-9), name
+        assert float(row["progress"]) > 0
+    with pytest.raises(SystemExit, match="w_collision must be >= 0"):
+        main([*common, "--out", str(tmp_path / "bad"), "--w-collision", "-1"])
+    assert not (tmp_path / "bad").exists()
+
+
 def test_fast_reward_mode_scores_without_sumo_and_checks_agreement_when_asked(bundle: Path,
                                                                               monkeypatch: pytest.MonkeyPatch) -> None:
     planner, env = _planner_and_env(bundle)

@@ -56,7 +56,8 @@ def collect(config: PostTrainConfig, path: str | Path) -> Path:
     sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
                     episode_seconds=config.episode_seconds)
     episode = RolloutEpisode({"config": cfg.to_dict(), "normalizer": planner.normalizer.to_dict(),
-                              "model": planner.model.state_dict()}, EnvConfig(sim=sim, scene=scene_config(cfg)),
+                              "model": planner.model.state_dict()},
+                             EnvConfig(sim=sim, scene=scene_config(cfg), reward=config.reward_config()),
                              dataclasses.replace(config, reward="sumo"))
     jobs = [Job(scenarios[e % len(scenarios)], episode_seed(config.seed, 0, e), (("episode", e),))
             for e in range(config.collect_episodes)]

@@ -33,6 +33,7 @@ import torch
 
 from scorp_sumo.dynamics import ControlNormalizer
 from scorp_sumo.evaluate.scenarios import resolve_scenarios
+from scorp_sumo.metrics.reward import RewardConfig
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
 from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
@@ -44,6 +45,7 @@ from scorp_sumo.sim.workers import InlinePool, Job, RayWorkerPool, WorkerPool
 from scorp_sumo.train.data import scene_config
 
 METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
+_REWARD_FIELDS = {f.name: f for f in dataclasses.fields(RewardConfig)}
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
            "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm",
@@ -70,6 +72,10 @@ class PostTrainConfig:
     reward: str = field(default="sumo", metadata={
         "help": "sumo: every candidate scored in a SUMO branch, the background reacting; fast: planned "
                 "trajectories against a constant-velocity background"})
+    # R_ENV's weights: RewardConfig's fields, with its defaults (the paper's 8/1/4) and help texts.
+    w_collision: float = field(default=RewardConfig.w_collision, metadata=_REWARD_FIELDS["w_collision"].metadata)
+    w_offroad: float = field(default=RewardConfig.w_offroad, metadata=_REWARD_FIELDS["w_offroad"].metadata)
+    w_efficiency: float = field(default=RewardConfig.w_efficiency, metadata=_REWARD_FIELDS["w_efficiency"].metadata)
     agreement_every: int = field(default=4, metadata={
         "help": "in fast mode, every Nth outer step also branches in SUMO to log how often both modes pick the "
                 "same best candidate (0: never); SUMO mode checks every step (free)"})
@@ -145,6 +151,11 @@ class PostTrainConfig:
         if self.agreement_every < 0:
             raise ValueError(f"PostTrainConfig.agreement_every must be >= 0, got {self.agreement_every}")
         self.gate_values()  # validates
+        self.reward_config()  # validates the weights
+
+    def reward_config(self) -> RewardConfig:
+        """R_ENV's config: the weights given here, RewardConfig's other defaults (its horizon is set per step)."""
+        return RewardConfig(w_collision=self.w_collision, w_offroad=self.w_offroad, w_efficiency=self.w_efficiency)
 
     def gate_values(self) -> tuple[float, float] | None:
         if self.gate == "none":
@@ -291,7 +302,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
     share = max(1, available_cpus() // config.workers)  # a worker's threads and branch processes
     sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
                     episode_seconds=config.episode_seconds, branch_workers=share if pooled else 0)
-    env_config = EnvConfig(sim=sim, scene=scene_config(cfg))
+    env_config = EnvConfig(sim=sim, scene=scene_config(cfg), reward=config.reward_config())
     gate, clip = config.gate_values(), (config.clip_low, config.clip_high)
     out.mkdir(parents=True, exist_ok=True)
     log_path = out / "log.csv"

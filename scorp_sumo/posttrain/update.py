@@ -26,11 +26,19 @@ almost all of them sampling noise the reward does not depend on; a mini-batch of
 and Adam turns it into full-size steps. On 4 fixed scenes (fast reward, 16 groups of 40 pairs per update,
 the expected R_ENV under fixed sampling noise): B = 16 at lr 1e-5 moved it 1.577 → 1.592 in 12 updates, at
 lr 1e-4 it fell to 1.238 in 8; B = 160 at lr 1e-4 raised it steadily, 1.577 → 1.716 in 8. In the closed loop
-(scripts/posttrain_experiment.py's training runs, 15 iterations, seeds 0-2), B = 480 at lr 1e-4: reward
-slopes +0.023, +0.013, +0.017 per iteration (B = 16, lr 1e-5: −0.011, −0.010, +0.031; on the same episodes
-B = 480 is +0.31, −0.15, +0.02 above it on average: the episodes' own variety is in both). On 30 held-out
-windows per seed: OR 48.6 ± 0.5 → 39.2 ± 8.3 % (lower for every seed), CR 14.4 ± 0.5 → 19.7 ± 4.9 % (higher
-for the two seeds whose planner got faster, AS 8.2 → 9.7 and 9.0 m/s; equal for the one that got slower, 7.9).
+(15 iterations of 6 episodes, seeds 0-2, scored on 30 held-out windows per seed) on the six bundled
+scenarios, B = 480 at lr 1e-4: reward slopes +0.023, +0.013, +0.017 per iteration (B = 16, lr 1e-5: −0.011,
+−0.010, +0.031; on the same episodes B = 480 is +0.31, −0.15, +0.02 above it on average: the episodes' own
+variety is in both); held-out OR 48.6 ± 0.5 → 39.2 ± 8.3 % (lower for every seed), CR 14.4 ± 0.5 → 19.7 ±
+4.9 % (higher for the two seeds whose planner got faster, AS 8.2 → 9.7 and 9.0 m/s). On 48 windows generated
+on the pre-training networks (scripts/posttrain_experiment.py's default since; episodes as the held-out ones:
+a recorded window, the SDC and its 3 nearest vehicles as CAVs):
+- lr 1e-4: OR 37.5 / 30.0 / 60.8 %, CR 15.8 / 10.8 / 19.2 % (seed 2 got faster, 9.3 m/s, and worse in both);
+  KL to the reference ~1.7-2.5 per control dimension by the end.
+- lr 5e-5 (the script's default): OR 45.0 / 33.3 / 41.7 % (48.6 ± 0.5 → 40.0 ± 6.0), CR 15.8 / 15.8 / 14.2 %
+  (14.4 ± 0.5 → 15.3 ± 1.0), AS 8.2 → 8.3 m/s; KL ~0.6-1.0.
+- lr 1e-4 with --w-collision 32 (seed 0): OR 35.8 %, CR 16.7 %; on the same episodes the candidates'
+  collision rate per iteration did not fall below that of the run at 8.
 """
 
 from __future__ import annotations

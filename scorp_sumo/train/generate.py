@@ -297,12 +297,13 @@ class _Window:
                   for i, t in enumerate(self.tracks)]
         source = {"file": job.sumocfg, "window": self.window, "seed": job.seed, "scale": job.scale,
                   "start_time": self.start * dt}
+        name = bundle_name(job, self.window)  # ``folder`` is the temporary name it is written under
         write_json(folder / FILES["report"], {
-            "scenario_id": folder.name, "source": source, "generated": True,
+            "scenario_id": name, "source": source, "generated": True,
             "vehicles": n, "present_at_current": int(self.valid[:, k].sum()), "entering_later": len(later),
             "replay": f"{STATE_FILE} (SUMO state at the current step, flows removed) + {FILES['routes']}"})
         write_json(folder / MANIFEST, {
-            "format": FORMAT_NAME, "version": FORMAT_VERSION, "scenario_id": bundle_name(job, self.window),
+            "format": FORMAT_NAME, "version": FORMAT_VERSION, "scenario_id": name,
             "source": source, "dt": dt, "num_steps": s, "current_time_index": k,
             "sumo_begin_time": k * dt, "end_time": (s - 1) * dt, "net_offset": [0.0, 0.0],
             "files": {**FILES, "state": STATE_FILE}, "agents": agents, "signals": {}, "lane_to_sumo": {},
