@@ -40,7 +40,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from converters.bundle_format import write_json
+from converters.bundle_format import write_atomically, write_json
 from scorp_sumo.evaluate import closed_loop_episode
 from scorp_sumo.metrics import aggregate, format_aggregate
 from scorp_sumo.planner import Planner
@@ -61,10 +61,9 @@ def training_data(args: argparse.Namespace, split: dict) -> tuple[list[Path], li
     generated = (args.work / "networks").resolve()
     networks = [Path(r["sumocfg"]) for r in split["train"] if Path(r["sumocfg"]).resolve().is_relative_to(generated)]
     out = args.out / "train_windows"
-    if not out.is_dir():  # generated under a temporary name, then renamed: a folder there is complete
-        tmp = out.with_name(out.name + ".tmp")
-        generate(networks, tmp, GenerateConfig(windows=args.train_windows, windows_per_run=2, seed=2000, workers=2))
-        tmp.replace(out)
+    if not out.is_dir():  # written atomically: a folder there is complete
+        config = GenerateConfig(windows=args.train_windows, windows_per_run=2, seed=2000, workers=2)
+        write_atomically(out, lambda tmp: generate(networks, tmp, config))
     return [out], sorted(p for p in out.iterdir() if p.is_dir()), networks
 
 

@@ -34,9 +34,9 @@ variety is in both); held-out OR 48.6 ± 0.5 → 39.2 ± 8.3 % (lower for every 
 on the pre-training networks (scripts/posttrain_experiment.py's default since; episodes as the held-out ones:
 a recorded window, the SDC and its 3 nearest vehicles as CAVs):
 - lr 1e-4: OR 37.5 / 30.0 / 60.8 %, CR 15.8 / 10.8 / 19.2 % (seed 2 got faster, 9.3 m/s, and worse in both);
-  KL to the reference ~1.7-2.5 per control dimension by the end.
+  KL to the reference 1.9-2.5 per control dimension by the end.
 - lr 5e-5 (the script's default): OR 45.0 / 33.3 / 41.7 % (48.6 ± 0.5 → 40.0 ± 6.0), CR 15.8 / 15.8 / 14.2 %
-  (14.4 ± 0.5 → 15.3 ± 1.0), AS 8.2 → 8.3 m/s; KL ~0.6-1.0.
+  (14.4 ± 0.5 → 15.3 ± 1.0), AS 8.2 → 8.3 m/s; KL 0.8-1.0 by the end.
 - lr 1e-4 with --w-collision 32 (seed 0): OR 35.8 %, CR 16.7 %; on the same episodes the candidates'
   collision rate per iteration did not fall below that of the run at 8.
 """
