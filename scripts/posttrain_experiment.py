@@ -21,6 +21,8 @@ CR / OR / AS / ADE are the episode means of each, and the table gives mean ± st
 same on --episodes training episodes, to see whether the objective moves the metrics). The
 training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the
 policy in a CPU budget, and 1e-4 moves it too far for some seeds: see scorp_sumo/posttrain/update.py).
+--best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
+(what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
 seed 0 and reads each log: the fraction of groups dropped / raw / normalised, the grad-norm maximum and
 median, and the collapse alarms. Figures go to OUT/experiment.json (or OUT/ablation.json).
@@ -41,9 +43,14 @@ import numpy as np
 import torch
 
 from converters.bundle_format import write_atomically, write_json
+from converters.geometry.drivable import drivable_area
 from scorp_sumo.evaluate import closed_loop_episode
-from scorp_sumo.metrics import aggregate, format_aggregate
+from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
 from scorp_sumo.planner import Planner
+from scorp_sumo.posttrain.rollout import rollout_step
+from scorp_sumo.sim.cosim import SimConfig
+from scorp_sumo.sim.env import EnvConfig, ScorpEnv, stack_snapshots
+from scorp_sumo.train.data import scene_config
 from scorp_sumo.train.generate import GenerateConfig, generate
 from scorp_sumo.train.networks import network_split
 
@@ -90,6 +97,33 @@ def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str,
     return [closed_loop_episode(planner, folder, seed * 1000 + i) for i, folder in enumerate(held)]
 
 
+def best_of(checkpoint: Path, held: list[Path], seed: int, candidates: int) -> list[dict[str, float]]:
+    """The episodes of `closed_loop`, each decision the best of ``candidates`` samples by their SUMO-branch
+    R_ENV (`rollout_step`, the paper's reward): what post-training's rollouts execute, the policy's target."""
+    planner, rows = Planner.from_checkpoint(checkpoint), []
+    cfg = planner.config
+    sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
+                    episode_seconds=8.0)
+    for i, folder in enumerate(held):
+        env = ScorpEnv(folder, EnvConfig(sim=sim, scene=scene_config(cfg)))
+        try:
+            env.reset(seed=seed * 1000 + i)
+            generator, snaps, done = torch.Generator().manual_seed(seed * 1000 + i), [env.snapshot], False
+            while not done:
+                _, (_, _, terminated, truncated, info) = rollout_step(env, planner, generator, candidates,
+                                                                      check=False)
+                snaps, done = snaps + info["snapshots"], terminated or truncated
+            ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
+            ref, ref_valid = env.sim.reference
+            ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : len(snaps) - 1, :2]], 1)
+            ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : len(snaps) - 1]], 1)
+            road = OffroadMap.build(drivable_area(env.sim.net))
+            rows.append(episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok).values)
+        finally:
+            env.close()
+    return rows
+
+
 def spread(scenarios: list[Path], n: int) -> list[Path]:
     """n of ``scenarios`` spread over the list (over its networks, as windows are listed by network), cycling
     where there are fewer."""
@@ -113,10 +147,14 @@ def experiment(args: argparse.Namespace, data: list[Path], trained_on: list[Path
         results["seeds"][s] = {"reward_mean": rewards, "slope": slope}
     for where, scenarios in (("held-out", held), ("training", spread(trained_on, len(held)))):
         per_seed: dict[str, list] = {"pre-trained": [], "post-trained": []}
+        best = f"pre-trained, best of {args.best_of}"
+        if args.best_of and where == "held-out":
+            per_seed[best] = []
         for s, last in runs.items():
-            for name, ckpt in (("pre-trained", args.init), ("post-trained", last)):
+            for name in per_seed:
                 tick = time.perf_counter()
-                rows = closed_loop(ckpt, scenarios, s)
+                rows = (best_of(args.init, scenarios, s, args.best_of) if name == best else
+                        closed_loop(last if name == "post-trained" else args.init, scenarios, s))
                 agg = aggregate(rows)
                 per_seed[name].append({k: agg[k][0] for k in METRICS})
                 results["seeds"][s][f"{name}, {where}"] = rows
@@ -161,6 +199,9 @@ def main() -> None:
     parser.add_argument("--train-data", choices=("generated", "bundled"), default="generated",
                         help="what post-training runs on (see above)")
     parser.add_argument("--train-windows", type=int, default=48, help="generated training windows")
+    parser.add_argument("--best-of", type=int, default=0, metavar="G",
+                        help="also drive the held-out episodes with the pre-trained planner's best of G samples "
+                             "by SUMO-branch R_ENV, what the rollouts execute (0: not)")
     parser.add_argument("--ablation", action="store_true", help="run the gate ablation instead")
     parser.add_argument("--ablation-iterations", type=int, default=5)
     parser.add_argument("--extra", type=shlex.split,

@@ -349,6 +349,24 @@ def test_safe_progress_earns_nothing_while_colliding_or_off_the_road():
     assert (safe.total < free.total).all()
 
 
+def test_collision_persists_from_first_contact_to_the_end_of_the_horizon():
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs()
+    bg[0, 0] = 15.05  # agent 0 (10 m/s) closes 0.5 m per step: overlap at steps 23..38, then it is through the car
+    states[1, 0, :, 0] = np.minimum(states[1, 0, :, 0], 8.0)  # candidate 1: agent 0 stops 3 m short of it
+    states[1, 0, 9:, 3] = 0.0
+    steps = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, RewardConfig(s_max=1.0))
+    ends = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
+                                RewardConfig(s_max=1.0, collision_persists=True))
+    np.testing.assert_allclose(steps.terms["collision"][[0, 2], 0], -16.0)  # the 16 steps of overlap
+    np.testing.assert_allclose(ends.terms["collision"][[0, 2], 0], -18.0)  # steps 23..40
+    np.testing.assert_allclose(ends.terms["efficiency"][[0, 2], 0], 22.0)  # 1 m per step until the contact
+    np.testing.assert_allclose(steps.terms["efficiency"][[0, 2], 0], 24.0)  # ... and again once through
+    np.testing.assert_allclose(ends.per_agent[0, 0], (8 * -18.0 + 4 * 22.0) / 40)
+    for r in (steps, ends):  # the candidate that stops short collides with nothing; agent 1 never does
+        assert r.terms["collision"][1, 0] == 0 and (r.terms["collision"][:, 1] == 0).all()
+    np.testing.assert_allclose(ends.terms["efficiency"][1], steps.terms["efficiency"][1])
+
+
 def test_fast_mode_equals_branch_states_when_background_is_constant_velocity():
     states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs(g=4)
     states[2, 0, :, 0] *= 1.3

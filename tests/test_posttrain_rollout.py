@@ -181,6 +181,26 @@ def test_scorp_train_scores_with_the_reward_weights_it_is_given(bundle: Path, tm
     assert not (tmp_path / "bad").exists()
 
 
+def test_scorp_train_reward_flags_make_the_reward_config() -> None:
+    import argparse
+
+    from scorp_sumo.config import add_config_arguments, config_from_args
+    from scorp_sumo.metrics import RewardConfig
+    from scorp_sumo.posttrain.run import PostTrainConfig
+
+    parser = argparse.ArgumentParser()
+    add_config_arguments(parser, PostTrainConfig)
+
+    def reward(*flags: str) -> RewardConfig:
+        return config_from_args(PostTrainConfig, parser.parse_args(list(flags))).reward_config()
+
+    assert reward() == RewardConfig()  # the paper's R_ENV unless told otherwise
+    assert reward("--collision-persists", "--clip-progress", "--s-max", "1.4", "--w-offroad", "2") == RewardConfig(
+        w_offroad=2.0, collision_persists=True, clip_progress=True, s_max=1.4)
+    with pytest.raises(SystemExit, match="s_max must be > 0"):  # a one-line error
+        reward("--s-max", "0")
+
+
 def test_fast_reward_mode_scores_without_sumo_and_checks_agreement_when_asked(bundle: Path,
                                                                               monkeypatch: pytest.MonkeyPatch) -> None:
     planner, env = _planner_and_env(bundle)

@@ -6,11 +6,11 @@ a per-step reward (the mean over the horizon, not the sum), so its scale does no
 variance gate's thresholds (std1/std2 = 0.03/0.06) are in units of one step's reward.
 
 R_coll(h) = -1 where the agent's box overlaps any other valid agent (controlled or background: vehicles,
-pedestrians, cyclists) at step h; R_offroad(h) = -1 where a corner is off the road; R_eff(h) =
-max((s_h - s_{h-1}) / s_max, 0) with s the arc length along the agent's route, 0 at a step with a
-collision or off the road (``safe_progress``: cutting across the kerb or through a car earns no
-progress); R_kin(h) = -1 where the step h-1 → h is kinematically infeasible (weight 0 by default:
-logged only). See docs/metrics.md.
+pedestrians, cyclists) at step h (``collision_persists``: at its first such step and every valid step
+after it); R_offroad(h) = -1 where a corner is off the road; R_eff(h) = max((s_h - s_{h-1}) / s_max, 0)
+with s the arc length along the agent's route, 0 at a step with a collision or off the road
+(``safe_progress``: cutting across the kerb or through a car earns no progress); R_kin(h) = -1 where
+the step h-1 → h is kinematically infeasible (weight 0 by default: logged only). See docs/metrics.md.
 
 Trajectories have T = H + 1 states: index 0 is the current state (the same for every candidate),
 1..H the states after each planned step.
@@ -45,6 +45,10 @@ class RewardConfig:
     safe_progress: bool = field(default=True, metadata={
         "help": "progress earns nothing at a step where the agent collides or is off the road (as nuPlan's "
                 "multiplier metrics); off: progress counts wherever it is made"})
+    collision_persists: bool = field(default=False, metadata={
+        "help": "a collision ends the agent's drive: R_coll = -1 from its first overlap to the end of the horizon "
+                "(and, with safe_progress, no progress after it), as CR counts any contact; off: only the "
+                "steps of overlap are penalised"})
 
     def __post_init__(self) -> None:
         for name in ("w_collision", "w_offroad", "w_efficiency", "w_kinematics"):
@@ -83,6 +87,8 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     ctrl_valid, bg_valid = np.asarray(ctrl_valid, bool), np.asarray(bg_valid, bool)
     step_valid = ctrl_valid[..., 1:]  # (G, A, H)
     coll = overlaps_any(ctrl_boxes[..., 1:, :], step_valid, bg_boxes[..., 1:, :], bg_valid[..., 1:])  # (G, A, H)
+    if config.collision_persists:
+        coll = np.logical_or.accumulate(coll, axis=-1) & step_valid
     off = (road.boxes_offroad(ctrl_boxes[..., 1:, :], step_valid) if road is not None
            else np.zeros_like(step_valid))
     s = routes.project(ctrl_boxes[..., :2])  # (G, A, T)

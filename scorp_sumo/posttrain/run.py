@@ -46,6 +46,8 @@ from scorp_sumo.train.data import scene_config
 
 METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
 _REWARD_FIELDS = {f.name: f for f in dataclasses.fields(RewardConfig)}
+# RewardConfig's fields that PostTrainConfig repeats (and so `scorp train` exposes); the others keep their defaults.
+REWARD_OPTIONS = ("w_collision", "w_offroad", "w_efficiency", "collision_persists", "s_max", "clip_progress")
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
            "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm",
@@ -72,10 +74,14 @@ class PostTrainConfig:
     reward: str = field(default="sumo", metadata={
         "help": "sumo: every candidate scored in a SUMO branch, the background reacting; fast: planned "
                 "trajectories against a constant-velocity background"})
-    # R_ENV's weights: RewardConfig's fields, with its defaults (the paper's 8/1/4) and help texts.
+    # R_ENV's options (REWARD_OPTIONS): RewardConfig's fields, its defaults (the paper's 8/1/4) and help texts.
     w_collision: float = field(default=RewardConfig.w_collision, metadata=_REWARD_FIELDS["w_collision"].metadata)
     w_offroad: float = field(default=RewardConfig.w_offroad, metadata=_REWARD_FIELDS["w_offroad"].metadata)
     w_efficiency: float = field(default=RewardConfig.w_efficiency, metadata=_REWARD_FIELDS["w_efficiency"].metadata)
+    collision_persists: bool = field(default=RewardConfig.collision_persists,
+                                     metadata=_REWARD_FIELDS["collision_persists"].metadata)
+    s_max: float = field(default=RewardConfig.s_max, metadata=_REWARD_FIELDS["s_max"].metadata)
+    clip_progress: bool = field(default=RewardConfig.clip_progress, metadata=_REWARD_FIELDS["clip_progress"].metadata)
     agreement_every: int = field(default=4, metadata={
         "help": "in fast mode, every Nth outer step also branches in SUMO to log how often both modes pick the "
                 "same best candidate (0: never); SUMO mode checks every step (free)"})
@@ -154,8 +160,8 @@ class PostTrainConfig:
         self.reward_config()  # validates the weights
 
     def reward_config(self) -> RewardConfig:
-        """R_ENV's config: the weights given here, RewardConfig's other defaults (its horizon is set per step)."""
-        return RewardConfig(w_collision=self.w_collision, w_offroad=self.w_offroad, w_efficiency=self.w_efficiency)
+        """R_ENV's config: the REWARD_OPTIONS given here, RewardConfig's other defaults (horizon: set per step)."""
+        return RewardConfig(**{name: getattr(self, name) for name in REWARD_OPTIONS})
 
     def gate_values(self) -> tuple[float, float] | None:
         if self.gate == "none":

@@ -39,6 +39,13 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   (14.4 ± 0.5 → 15.3 ± 1.0), AS 8.2 → 8.3 m/s; KL 0.8-1.0 by the end.
 - lr 1e-4 with --w-collision 32 (seed 0): OR 35.8 %, CR 16.7 %; on the same episodes the candidates'
   collision rate per iteration did not fall below that of the run at 8.
+- lr 5e-5, seed 0, reward shaped toward CR (`RewardConfig`): --collision-persists (a contact costs the rest
+  of the horizon) OR 49.2 → 35.8 %, CR 14.2 → 15.0 %, AS 8.2 → 8.6 m/s; with --clip-progress --s-max 1.4 as
+  well (no progress reward beyond 14 m/s, the held-out networks' limit being 12.9) OR 35.0 %, CR 15.8 %;
+  on 30 training windows CR 10.8 → 11.7 and → 15.0 %. The reward itself ranks collisions right: executing
+  the best of G = 10 candidates by their SUMO-branch R_ENV, as the rollouts do, the pre-trained planner
+  scores CR 10.0 %, OR 30.8 % on the same 30 held-out windows (one sample: 14.2 %, 49.2 %); 15 iterations
+  carry the off-road part of that gap into the policy, not the collision part.
 """
 
 from __future__ import annotations
