@@ -46,6 +46,7 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   the best of G = 10 candidates by their SUMO-branch R_ENV, as the rollouts do, the pre-trained planner
   scores CR 10.0 %, OR 30.8 % on the same 30 held-out windows (one sample: 14.2 %, 49.2 %); 15 iterations
   carry the off-road part of that gap into the policy, not the collision part.
+- More iterations (seed 0, the lr 5e-5 run resumed to 25): OR 44.2 %, CR 17.5 % (at 15: 45.0 %, 15.8 %).
 """
 
 from __future__ import annotations
