@@ -44,8 +44,9 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   well (no progress reward beyond 14 m/s, the held-out networks' limit being 12.9) OR 35.0 %, CR 15.8 %;
   on 30 training windows CR 10.8 → 11.7 and → 15.0 %. The reward itself ranks collisions right: executing
   the best of G = 10 candidates by their SUMO-branch R_ENV, as the rollouts do, the pre-trained planner
-  scores CR 10.0 %, OR 30.8 % on the same 30 held-out windows (one sample: 14.2 %, 49.2 %); 15 iterations
-  carry the off-road part of that gap into the policy, not the collision part.
+  scores CR 10.0 %, OR 30.8 % on the same 30 held-out windows (one sample: 14.2 %, 49.2 %); over seeds 0-2
+  CR 9.4 ± 0.5 %, OR 27.5 ± 3.8 % (one sample: 14.4 ± 0.5 %, 48.6 ± 0.5 %). 15 iterations carry the
+  off-road part of that gap into the policy, not the collision part.
 - More iterations (seed 0, the lr 5e-5 run resumed to 25): OR 44.2 %, CR 17.5 % (at 15: 45.0 %, 15.8 %).
 """
 
