@@ -43,13 +43,11 @@ import numpy as np
 import torch
 
 from converters.bundle_format import write_atomically, write_json
-from converters.geometry.drivable import drivable_area
-from scorp_sumo.evaluate import closed_loop_episode
-from scorp_sumo.metrics import OffroadMap, aggregate, episode_metrics, format_aggregate
+from scorp_sumo.evaluate import closed_loop_config, closed_loop_episode, score_episode
+from scorp_sumo.metrics import aggregate, format_aggregate
 from scorp_sumo.planner import Planner
 from scorp_sumo.posttrain.rollout import rollout_step
-from scorp_sumo.sim.cosim import SimConfig
-from scorp_sumo.sim.env import EnvConfig, ScorpEnv, stack_snapshots
+from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 from scorp_sumo.train.data import scene_config
 from scorp_sumo.train.generate import GenerateConfig, generate
 from scorp_sumo.train.networks import network_split
@@ -101,11 +99,9 @@ def best_of(checkpoint: Path, held: list[Path], seed: int, candidates: int) -> l
     """The episodes of `closed_loop`, each decision the best of ``candidates`` samples by their SUMO-branch
     R_ENV (`rollout_step`, the paper's reward): what post-training's rollouts execute, the policy's target."""
     planner, rows = Planner.from_checkpoint(checkpoint), []
-    cfg = planner.config
-    sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
-                    episode_seconds=8.0)
+    env_config = EnvConfig(sim=closed_loop_config(planner), scene=scene_config(planner.config))
     for i, folder in enumerate(held):
-        env = ScorpEnv(folder, EnvConfig(sim=sim, scene=scene_config(cfg)))
+        env = ScorpEnv(folder, env_config)
         try:
             env.reset(seed=seed * 1000 + i)
             generator, snaps, done = torch.Generator().manual_seed(seed * 1000 + i), [env.snapshot], False
@@ -113,12 +109,7 @@ def best_of(checkpoint: Path, held: list[Path], seed: int, candidates: int) -> l
                 _, (_, _, terminated, truncated, info) = rollout_step(env, planner, generator, candidates,
                                                                       check=False)
                 snaps, done = snaps + info["snapshots"], terminated or truncated
-            ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
-            ref, ref_valid = env.sim.reference
-            ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : len(snaps) - 1, :2]], 1)
-            ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : len(snaps) - 1]], 1)
-            road = OffroadMap.build(drivable_area(env.sim.net))
-            rows.append(episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok).values)
+            rows.append(score_episode(env.sim, snaps).values)
         finally:
             env.close()
     return rows

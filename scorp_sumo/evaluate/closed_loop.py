@@ -20,7 +20,7 @@ from scorp_sumo.metrics import EpisodeMetrics, OffroadMap, episode_metrics
 from scorp_sumo.planner import Planner
 from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import build_context, cav_plans
-from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
+from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, Snapshot
 from scorp_sumo.sim.env import stack_snapshots
 from scorp_sumo.train.data import scene_config
 
@@ -86,7 +86,6 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
         raise ValueError(f"{sim.source.name}: a plain .sumocfg has no log to replay")
     config, dt = sim.config, sim.config.step_length
     snap = sim.reset(seed)
-    road = _cached(sim, "offroad", lambda: OffroadMap.build(drivable_area(sim.net)))
     a = len(sim.cav_ids)
     ref, ref_valid = sim.reference
     every = replan_every or (planner.config.exec_steps if planner is not None else 10)
@@ -117,13 +116,29 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
             trace.plans[len(snaps) - 1] = horizon if driver == "planner" else plan
         snaps += sim.execute(plan, steps)
         snap = snaps[-1]
-    s = len(snaps)
     if trace is not None:
         trace.snapshots = snaps
+    return score_episode(sim, snaps)
+
+
+def score_episode(sim: CoSim, snaps: list[Snapshot]) -> EpisodeMetrics:
+    """The metrics of an episode of ``sim`` from its snapshots (index 0 the start, one per step after it),
+    however the CAVs were driven: off-road against the network's drivable area, ADE against the reference."""
+    road = _cached(sim, "offroad", lambda: OffroadMap.build(drivable_area(sim.net)))
+    ref, ref_valid = sim.reference
+    s = len(snaps)
     ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)
     ref_xy = np.concatenate([ctrl[:, :1, :2], ref[:, : s - 1, :2]], 1)
     ref_ok = np.concatenate([valid[:, :1], ref_valid[:, : s - 1]], 1)
     return episode_metrics(ctrl, speed, valid, bg, bg_valid, road, ref_xy, ref_ok)
+
+
+def closed_loop_config(planner: Planner, episode_seconds: float = 8.0,
+                       background: str = SimConfig.background) -> SimConfig:
+    """The co-simulation of a closed-loop episode for ``planner``: the CAVs by role, at most its N_a."""
+    cfg = planner.config
+    return SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=episode_seconds,
+                     polyline_points=cfg.num_points, background=background)
 
 
 def closed_loop_episode(planner: Planner, scenario: str | Path, seed: int, background: str = SimConfig.background,
@@ -132,8 +147,6 @@ def closed_loop_episode(planner: Planner, scenario: str | Path, seed: int, backg
     (a bundle folder or .sumocfg) with the CAVs (roles, at most the planner's N_a) driven by ``driver``."""
     if driver not in DRIVERS:
         raise ValueError(f"closed_loop_episode: driver must be one of {DRIVERS}, got {driver!r}")
-    cfg = planner.config
-    config = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, episode_seconds=episode_seconds,
-                       polyline_points=cfg.num_points, background=background)
+    config = closed_loop_config(planner, episode_seconds, background)
     with CoSim(ScenarioSource.open(scenario), config) as sim:
         return drive_episode(sim, driver, planner, seed).values

@@ -27,6 +27,7 @@ import numpy as np
 import torch
 
 from scorp_sumo.config import add_config_arguments, config_from_args
+from scorp_sumo.evaluate.closed_loop import closed_loop_config
 from scorp_sumo.planner import CheckpointError, Planner, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.offline import awr_epoch, dpo_epoch, load_rollouts, save_rollouts, sft_epoch
 from scorp_sumo.posttrain.run import (
@@ -37,7 +38,6 @@ from scorp_sumo.posttrain.run import (
     train,
     training_scenarios,
 )
-from scorp_sumo.sim.cosim import SimConfig
 from scorp_sumo.sim.env import EnvConfig
 from scorp_sumo.sim.workers import Job
 from scorp_sumo.train.data import BundleDataset, scene_config
@@ -53,8 +53,7 @@ def collect(config: PostTrainConfig, path: str | Path) -> Path:
     scenarios = training_scenarios(config)
     planner = Planner.from_checkpoint(config.init)
     cfg = planner.config
-    sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
-                    episode_seconds=config.episode_seconds)
+    sim = closed_loop_config(planner, config.episode_seconds)
     episode = RolloutEpisode({"config": cfg.to_dict(), "normalizer": planner.normalizer.to_dict(),
                               "model": planner.model.state_dict()},
                              EnvConfig(sim=sim, scene=scene_config(cfg), reward=config.reward_config()),

@@ -32,6 +32,7 @@ import numpy as np
 import torch
 
 from scorp_sumo.dynamics import ControlNormalizer
+from scorp_sumo.evaluate.closed_loop import closed_loop_config
 from scorp_sumo.evaluate.scenarios import resolve_scenarios
 from scorp_sumo.metrics.reward import RewardConfig
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
@@ -46,8 +47,6 @@ from scorp_sumo.train.data import scene_config
 
 METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
 _REWARD_FIELDS = {f.name: f for f in dataclasses.fields(RewardConfig)}
-# RewardConfig's fields that PostTrainConfig repeats (and so `scorp train` exposes); the others keep their defaults.
-REWARD_OPTIONS = ("w_collision", "w_offroad", "w_efficiency", "collision_persists", "s_max", "clip_progress")
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
            "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm",
@@ -74,7 +73,7 @@ class PostTrainConfig:
     reward: str = field(default="sumo", metadata={
         "help": "sumo: every candidate scored in a SUMO branch, the background reacting; fast: planned "
                 "trajectories against a constant-velocity background"})
-    # R_ENV's options (REWARD_OPTIONS): RewardConfig's fields, its defaults (the paper's 8/1/4) and help texts.
+    # R_ENV's options (REWARD_OPTIONS): RewardConfig's fields of the same names, defaults and help texts.
     w_collision: float = field(default=RewardConfig.w_collision, metadata=_REWARD_FIELDS["w_collision"].metadata)
     w_offroad: float = field(default=RewardConfig.w_offroad, metadata=_REWARD_FIELDS["w_offroad"].metadata)
     w_efficiency: float = field(default=RewardConfig.w_efficiency, metadata=_REWARD_FIELDS["w_efficiency"].metadata)
@@ -174,6 +173,10 @@ class PostTrainConfig:
             raise ValueError(f"PostTrainConfig.gate: need 0 <= STD1 <= STD2, got {self.gate!r}")
         return low, high
 
+
+
+# RewardConfig's fields that PostTrainConfig repeats (and so `scorp train` exposes); the others keep their defaults.
+REWARD_OPTIONS = tuple(f.name for f in dataclasses.fields(PostTrainConfig) if f.name in _REWARD_FIELDS)
 
 def gate_counts(groups: list[Group], gate: tuple[float, float] | None) -> tuple[int, int, int]:
     """(dropped, raw, normalised) groups under the gate."""
@@ -306,8 +309,8 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
     cfg = planner.config
     pooled = config.workers > 1 or config.ray
     share = max(1, available_cpus() // config.workers)  # a worker's threads and branch processes
-    sim = SimConfig(cav_selection="roles", max_cavs=cfg.num_agents, polyline_points=cfg.num_points,
-                    episode_seconds=config.episode_seconds, branch_workers=share if pooled else 0)
+    sim = dataclasses.replace(closed_loop_config(planner, config.episode_seconds),
+                              branch_workers=share if pooled else 0)
     env_config = EnvConfig(sim=sim, scene=scene_config(cfg), reward=config.reward_config())
     gate, clip = config.gate_values(), (config.clip_low, config.clip_high)
     out.mkdir(parents=True, exist_ok=True)
