@@ -199,6 +199,8 @@ def main() -> None:
                         default=shlex.split("--pairs-per-group 40 --batch-size 480 --lr 5e-5"),
                         help="further `scorp train` options, one string (default: %(default)s)")
     args = parser.parse_args()
+    if args.best_of < 0:
+        parser.error(f"--best-of must be >= 0, got {args.best_of}")
     torch.set_num_threads(2)
     split_file = args.work / "split.json"
     if not split_file.is_file():
