@@ -20,7 +20,8 @@ and seed s's post-trained checkpoint drive the same --episodes held-out episodes
 CR / OR / AS / ADE are the episode means of each, and the table gives mean ± std over the seeds (the
 same on --episodes training episodes, to see whether the objective moves the metrics). The
 training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the
-policy in a CPU budget, and 1e-4 moves it too far for some seeds: see scorp_sumo/posttrain/update.py).
+policy in a CPU budget, and 1e-4 moves it too far for some seeds), a contact costing the rest of the reward
+horizon and per-CAV credit (the best of the variants measured in scorp_sumo/posttrain/update.py).
 --best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
 (what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
@@ -196,7 +197,8 @@ def main() -> None:
     parser.add_argument("--ablation", action="store_true", help="run the gate ablation instead")
     parser.add_argument("--ablation-iterations", type=int, default=5)
     parser.add_argument("--extra", type=shlex.split,
-                        default=shlex.split("--pairs-per-group 40 --batch-size 480 --lr 5e-5"),
+                        default=shlex.split("--pairs-per-group 40 --batch-size 480 --lr 5e-5 --collision-persists "
+                                            "--credit agent"),
                         help="further `scorp train` options, one string (default: %(default)s)")
     args = parser.parse_args()
     if args.best_of < 0:

@@ -33,6 +33,51 @@ def test_gate_drops_keeps_raw_and_normalises_by_the_group_std() -> None:
         group_advantages(rewards, gate=(0.1, 0.05))
 
 
+def test_batch_scale_keeps_each_groups_spread_and_leaves_dropped_groups_out() -> None:
+    rewards = torch.tensor([
+        [0.0, 0.0, 0.0, -2.0],  # a candidate collides: centred 0.5, 0.5, 0.5, -1.5
+        [0.1, -0.1, 0.1, -0.1],  # progress only: std 0.1 > std2, normalised to +-1 by the group scale
+        [1.0, 1.0, 1.0, 1.0],  # flat: dropped, not in the scale
+        [5.0, -5.0, 5.0, -5.0],  # masked out: no group, not in the scale
+    ])
+    mask = torch.tensor([True, True, True, False])
+    adv, kept = group_advantages(rewards, gate=(0.03, 0.06), scale="batch", mask=mask)
+    assert kept.tolist() == [True, True, False, False]
+    rms = math.sqrt((3 * 0.25 + 2.25 + 4 * 0.01) / 8)  # over the 8 kept centred rewards
+    torch.testing.assert_close(adv[0], torch.tensor([0.5, 0.5, 0.5, -1.5]) / rms, atol=1e-6, rtol=0)
+    torch.testing.assert_close(adv[1], torch.tensor([0.1, -0.1, 0.1, -0.1]) / rms, atol=1e-6, rtol=0)
+    assert torch.equal(adv[2:], torch.zeros(2, 4))
+    by_group, _ = group_advantages(rewards, gate=(0.03, 0.06), mask=mask)
+    torch.testing.assert_close(by_group[1], torch.tensor([1.0, -1.0, 1.0, -1.0]), atol=1e-5, rtol=0)
+    # The collision group weighs 1.5 / 0.1 = 15x the progress one under the batch scale, 1.73x under the group's.
+    assert float(adv[0].abs().max() / adv[1].abs().max()) == pytest.approx(15.0, rel=1e-5)
+    everything, kept = group_advantages(rewards[:2], gate=None, scale="batch")  # no gate: nothing dropped
+    assert kept.all() and float(everything.square().mean()) == pytest.approx(1.0, rel=1e-5)
+    with pytest.raises(ValueError, match="scale must be one of"):
+        group_advantages(rewards, scale="global")
+
+
+def test_pairs_of_batch_scale_spans_the_kept_groups_and_cav_rows() -> None:
+    from types import SimpleNamespace
+
+    from scorp_sumo.posttrain.update import pairs_of
+
+    chain = torch.zeros(1, 4, 6, 2, 1, 2)  # G = 4, K = 5, A = 2 rows
+    collide = np.array([[0.0, 9.0], [0.0, -9.0], [0.0, 9.0], [-2.0, -9.0]])  # row 1 spreads but is no CAV
+    progress = np.array([[0.1, 0.0], [-0.1, 0.0], [0.1, 0.0], [-0.1, 0.0]])
+    agents = torch.tensor([[True, False]])
+    groups = [SimpleNamespace(chain=chain, rewards=r[:, 0], agent_rewards=r, agents=agents)
+              for r in (collide, progress)]
+    rms = math.sqrt((3 * 0.25 + 2.25 + 4 * 0.01) / 8)
+    for credit in ("scene", "agent"):
+        pairs, adv = pairs_of(groups, (0.03, 0.06), torch.Generator().manual_seed(0), credit=credit, scale="batch")
+        adv = adv if credit == "scene" else adv[:, 0]
+        assert pairs.shape == (40, 3)
+        expected = torch.tensor(np.stack([collide[:, 0] - collide[:, 0].mean(), progress[:, 0]]),
+                                dtype=torch.float32) / rms  # (2, G)
+        torch.testing.assert_close(adv, expected[pairs[:, 0], pairs[:, 1]], atol=1e-6, rtol=0)
+
+
 def test_clip_edges_are_asymmetric() -> None:
     logp_old = torch.zeros(4)
     ratios = torch.tensor([1.5, 1.5, 0.5, 0.5])

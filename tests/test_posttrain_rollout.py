@@ -181,7 +181,7 @@ def test_scorp_train_scores_with_the_reward_weights_it_is_given(bundle: Path, tm
     assert not (tmp_path / "bad").exists()
 
 
-def test_scorp_train_reward_flags_make_the_reward_config() -> None:
+def test_scorp_train_reward_and_advantage_flags_make_the_config() -> None:
     import argparse
 
     from scorp_sumo.config import add_config_arguments, config_from_args
@@ -199,6 +199,10 @@ def test_scorp_train_reward_flags_make_the_reward_config() -> None:
         w_offroad=2.0, collision_persists=True, clip_progress=True, s_max=1.4)
     with pytest.raises(SystemExit, match="s_max must be > 0"):  # a one-line error
         reward("--s-max", "0")
+    config = config_from_args(PostTrainConfig, parser.parse_args(["--advantage-scale", "batch"]))
+    assert config.advantage_scale == "batch" and config.reward_config() == RewardConfig()
+    with pytest.raises(SystemExit, match="advantage_scale must be one of"):
+        config_from_args(PostTrainConfig, parser.parse_args(["--advantage-scale", "global"]))
 
 
 def test_fast_reward_mode_scores_without_sumo_and_checks_agreement_when_asked(bundle: Path,

@@ -9,6 +9,12 @@ group's reward standard deviation (population std, over the G candidates):
 - σ > std2: the usual GRPO normalisation, (r - mean) / σ.
 
 ``gate=None`` is plain GRPO: (r - mean) / (σ + eps) for every group.
+
+``scale="batch"`` (not the paper's) divides every kept group's r - mean by one figure instead, the root mean
+square of r - mean over all kept groups of the batch (as REINFORCE++ and Dr. GRPO do without the per-group
+std); the gate then only drops. A group's weight in the update stays proportional to its reward spread: a
+group where one candidate collides (a spread of the order of w_collision) outweighs the many that differ
+by progress only, which per-group normalisation brings to the same unit scale.
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ GATE = (0.03, 0.06)  # the paper's std1, std2
 
 
 DROPPED, RAW, NORMALISED = 0, 1, 2
+SCALES = ("group", "batch")
 
 
 def gate_branch(std: torch.Tensor, gate: tuple[float, float] | None = GATE) -> torch.Tensor:
@@ -31,19 +38,29 @@ def gate_branch(std: torch.Tensor, gate: tuple[float, float] | None = GATE) -> t
     return torch.where(std <= low, DROPPED, torch.where(std <= high, RAW, NORMALISED))
 
 
-def group_advantages(rewards: torch.Tensor, gate: tuple[float, float] | None = GATE,
-                     eps: float = 1e-8) -> tuple[torch.Tensor, torch.Tensor]:
+def group_advantages(rewards: torch.Tensor, gate: tuple[float, float] | None = GATE, eps: float = 1e-8,
+                     scale: str = "group", mask: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """rewards (..., G) → advantages (..., G) and kept (...) bool (False: the group is dropped, its
-    advantages are zero)."""
+    advantages are zero). ``scale="batch"``: the kept groups' r - mean over the root mean square of r - mean
+    of all kept groups in ``rewards``. ``mask`` (...) bool: the groups that exist (the others are dropped
+    and take no part in the batch scale)."""
+    if scale not in SCALES:
+        raise ValueError(f"group_advantages: scale must be one of {SCALES}, got {scale!r}")
     mean = rewards.mean(-1, keepdim=True)  # (..., 1)
     std = rewards.std(-1, unbiased=False, keepdim=True)  # (..., 1)
     centred = rewards - mean  # (..., G)
-    if gate is None:
-        return centred / (std + eps), torch.ones(rewards.shape[:-1], dtype=torch.bool, device=rewards.device)
+    if mask is None:
+        mask = torch.ones(rewards.shape[:-1], dtype=torch.bool, device=rewards.device)
     branch = gate_branch(std[..., 0], gate)  # (...)
-    advantages = torch.where((branch == NORMALISED)[..., None], centred / std.clamp_min(eps), centred)  # (..., G)
-    kept = branch != DROPPED  # (...)
+    kept = mask & (branch != DROPPED)  # (...)
+    if scale == "batch":
+        rms = centred[kept].square().mean().sqrt() if bool(kept.any()) else torch.ones(())  # ()
+        advantages = centred / rms.clamp_min(eps)  # (..., G)
+    elif gate is None:
+        advantages = centred / (std + eps)  # (..., G)
+    else:
+        advantages = torch.where((branch == NORMALISED)[..., None], centred / std.clamp_min(eps), centred)  # (..., G)
     return torch.where(kept[..., None], advantages, torch.zeros_like(advantages)), kept
 
 
-__all__ = ["DROPPED", "GATE", "NORMALISED", "RAW", "gate_branch", "group_advantages"]
+__all__ = ["DROPPED", "GATE", "NORMALISED", "RAW", "SCALES", "gate_branch", "group_advantages"]

@@ -36,7 +36,7 @@ from scorp_sumo.evaluate.closed_loop import closed_loop_config
 from scorp_sumo.evaluate.scenarios import resolve_scenarios
 from scorp_sumo.metrics.reward import RewardConfig
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
-from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, gate_branch
+from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, SCALES, gate_branch
 from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
 from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, update_epoch
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
@@ -95,6 +95,9 @@ class PostTrainConfig:
     clip_low: float = field(default=0.15, metadata={"help": "ratio clip below 1"})
     clip_high: float = field(default=0.2, metadata={"help": "ratio clip above 1"})
     gate: str = field(default="0.03,0.06", metadata={"help": "variance gate STD1,STD2, or none (plain GRPO)"})
+    advantage_scale: str = field(default="group", metadata={
+        "help": "group: each kept group's advantages by its own reward std (the paper's gate); batch: every kept "
+                "group's r - mean by one scale, their root mean square over the rollout batch (the gate only drops)"})
     likelihood: str = field(default="sum", metadata={
         "help": "sum: the joint log-likelihood of a transition over the CAVs' controls, the scale the clip range "
                 "and beta are meant for; mean: per control dimension (as DDPO / Flow-GRPO)"})
@@ -149,6 +152,8 @@ class PostTrainConfig:
             raise ValueError(f"PostTrainConfig.reward must be one of {REWARD_MODES}, got {self.reward!r}")
         if self.credit not in CREDITS:
             raise ValueError(f"PostTrainConfig.credit must be one of {CREDITS}, got {self.credit!r}")
+        if self.advantage_scale not in SCALES:
+            raise ValueError(f"PostTrainConfig.advantage_scale must be one of {SCALES}, got {self.advantage_scale!r}")
         if self.likelihood not in LIKELIHOODS:
             raise ValueError(f"PostTrainConfig.likelihood must be one of {LIKELIHOODS}, got {self.likelihood!r}")
         if self.dpo_beta <= 0 or self.awr_temperature <= 0 or self.awr_max_weight <= 0 or self.demo_steps_every < 0:
@@ -349,7 +354,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             updating = time.perf_counter()
             stats = update_epoch(planner, reference, groups, optimizer, generator, config.batch_size, config.beta,
                                  clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group,
-                                 config.kl_max, config.credit)
+                                 config.kl_max, config.credit, config.advantage_scale)
             trim_heap()  # the next rollouts fork SUMO branches from this process
             update_seconds = time.perf_counter() - updating
             rewards = np.concatenate([g.rewards for g in groups])

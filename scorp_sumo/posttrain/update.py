@@ -19,7 +19,8 @@ the scene's R_ENV; ``"agent"`` makes each kept CAV row's transition a sample of 
 log-likelihoods and the advantage of its own R_ENV (`Group.agent_rewards`), gated per row. Measured
 (scripts/posttrain_experiment.py, 15 iterations, seeds 0-2, 30 held-out windows each): "agent" CR 14.2 %,
 OR 48.6 %; "scene" CR 13.9 %, OR 50.6 %; the pre-trained planner CR 14.4 %, OR 48.6 %: neither moves the
-held-out figures beyond the spread between seeds in that budget.
+held-out figures beyond the spread between seeds in that budget (with 480 pairs per step at lr 5e-5: the
+last item below).
 
 Mini-batch size on a CPU budget. A transition's score (x − μ) / σ² spans the CAVs' T_p × 2 control dimensions,
 almost all of them sampling noise the reward does not depend on; a mini-batch of 16 pairs is mostly that noise,
@@ -35,8 +36,8 @@ on the pre-training networks (scripts/posttrain_experiment.py's default since; e
 a recorded window, the SDC and its 3 nearest vehicles as CAVs):
 - lr 1e-4: OR 37.5 / 30.0 / 60.8 %, CR 15.8 / 10.8 / 19.2 % (seed 2 got faster, 9.3 m/s, and worse in both);
   KL to the reference 1.9-2.5 per control dimension by the end.
-- lr 5e-5 (the script's default): OR 45.0 / 33.3 / 41.7 % (48.6 ± 0.5 → 40.0 ± 6.0), CR 15.8 / 15.8 / 14.2 %
-  (14.4 ± 0.5 → 15.3 ± 1.0), AS 8.2 → 8.3 m/s; KL 0.8-1.0 by the end.
+- lr 5e-5 (the script's default until per-CAV credit, below): OR 45.0 / 33.3 / 41.7 % (48.6 ± 0.5 → 40.0 ±
+  6.0), CR 15.8 / 15.8 / 14.2 % (14.4 ± 0.5 → 15.3 ± 1.0), AS 8.2 → 8.3 m/s; KL 0.8-1.0 by the end.
 - lr 1e-4 with --w-collision 32 (seed 0): OR 35.8 %, CR 16.7 %; on the same episodes the candidates'
   collision rate per iteration did not fall below that of the run at 8.
 - lr 5e-5, seed 0, reward shaped toward CR (`RewardConfig`): --collision-persists (a contact costs the rest
@@ -48,6 +49,14 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   CR 9.4 ± 0.5 %, OR 27.5 ± 3.8 % (one sample: 14.4 ± 0.5 %, 48.6 ± 0.5 %). 15 iterations carry the
   off-road part of that gap into the policy, not the collision part.
 - More iterations (seed 0, the lr 5e-5 run resumed to 25): OR 44.2 %, CR 17.5 % (at 15: 45.0 %, 15.8 %).
+- lr 5e-5, seed 0, --collision-persists with --advantage-scale batch (one scale over the rollout batch, so
+  a group where a candidate collides outweighs the many that differ by progress only): OR 49.2 → 51.7 %,
+  CR 14.2 → 18.3 %; on 30 training windows OR 46.7 → 50.8 %, CR 10.8 → 15.0 %: worse in both.
+- lr 5e-5, --collision-persists with --credit agent (scripts/posttrain_experiment.py's default since), seeds
+  0-2: reward slopes +0.015, +0.006, +0.017 per iteration; held-out OR 48.6 ± 0.5 → 40.6 ± 4.7 % (45.8 / 36.7
+  / 39.2, lower for every seed), CR 14.4 ± 0.5 → 13.9 ± 0.5 % (14.2 → 14.2, 14.2 → 14.2, 15.0 → 13.3: two
+  CAVs of 120 fewer for one seed, equal for two), AS 8.2 → 8.5 m/s; on 30 training windows OR 47.2 → 42.5 %
+  but CR 11.7 ± 2.2 → 12.8 ± 0.5 %: the collision figure moves within the spread between seeds and episodes.
 """
 
 from __future__ import annotations
@@ -67,24 +76,27 @@ CREDITS = ("scene", "agent")
 
 
 def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None, generator: torch.Generator,
-             per_group: int = 0, credit: str = "scene") -> tuple[torch.Tensor, torch.Tensor]:
+             per_group: int = 0, credit: str = "scene", scale: str = "group") -> tuple[torch.Tensor, torch.Tensor]:
     """Every (group, candidate, chain position) of the groups the gate keeps, or ``per_group`` of each drawn
     without replacement (0: all G × K), shuffled: (N, 3) long, and the advantage of each: (N,) of the scene's
     R_ENV (``credit="scene"``, the paper's), or (N, A) of each CAV row's own R_ENV, gated per row (``"agent"``:
     a row the gate drops, or no CAV row, has advantage 0 and takes no part in the loss; a group is kept while
-    one of its rows is)."""
+    one of its rows is). ``scale``: `group_advantages`' (``"batch"``: one scale over all kept groups, or rows)."""
     if credit not in CREDITS:
         raise ValueError(f"credit must be one of {CREDITS}, got {credit!r}")
+    if not groups:
+        return torch.zeros((0, 3), dtype=torch.long), torch.zeros(0)
+    if credit == "scene":
+        rewards = torch.stack([torch.as_tensor(g.rewards, dtype=torch.float32) for g in groups])  # (N, G)
+        group_adv, kept = group_advantages(rewards, gate, scale=scale)  # (N, G), (N,)
+    else:
+        own = torch.stack([torch.as_tensor(g.agent_rewards, dtype=torch.float32).T for g in groups])  # (N, A, G)
+        cav = torch.cat([g.agents for g in groups])  # (N, A)
+        group_adv, kept_rows = group_advantages(own, gate, scale=scale, mask=cav)  # (N, A, G), (N, A)
+        group_adv, kept = group_adv.transpose(1, 2), kept_rows.any(-1)  # (N, G, A), (N,)
     rows, advantages = [], []
     for i, group in enumerate(groups):
-        if credit == "scene":
-            adv, kept = group_advantages(torch.as_tensor(group.rewards, dtype=torch.float32), gate)  # (G,), ()
-        else:
-            own = torch.as_tensor(group.agent_rewards, dtype=torch.float32).T  # (A, G)
-            adv, kept_rows = group_advantages(own, gate)  # (A, G), (A,)
-            kept_rows &= group.agents[0]
-            adv, kept = (adv * kept_rows[:, None]).T, kept_rows.any()  # (G, A), ()
-        if not bool(kept):
+        if not bool(kept[i]):
             continue
         g, k = group.chain.shape[1], group.chain.shape[2] - 1
         cand, pos = (t.flatten() for t in torch.meshgrid(torch.arange(g), torch.arange(k), indexing="ij"))
@@ -92,7 +104,7 @@ def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None, generato
             drawn = torch.randperm(g * k, generator=generator)[:per_group]
             cand, pos = cand[drawn], pos[drawn]
         rows.append(torch.stack([torch.full_like(cand, i), cand, pos], -1))
-        advantages.append(adv[cand])
+        advantages.append(group_adv[i][cand])
     if not rows:
         return torch.zeros((0, 3), dtype=torch.long), torch.zeros(0)
     rows_t, adv_t = torch.cat(rows), torch.cat(advantages)
@@ -128,12 +140,13 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
                  generator: torch.Generator, batch_size: int = 16, beta: float = 0.1,
                  clip: tuple[float, float] = CLIP, gate: tuple[float, float] | None = GATE,
                  grad_clip: float = 1.0, likelihood: str = "sum", pairs_per_group: int = 0,
-                 kl_max: float = KL_MAX, credit: str = "scene") -> list[dict[str, float]]:
+                 kl_max: float = KL_MAX, credit: str = "scene", scale: str = "group") -> list[dict[str, float]]:
     """One pass over the kept pairs (all, or ``pairs_per_group`` drawn per group) in mini-batches of
     ``batch_size``; one optimiser step each. Returns the logged figures per step (loss, surrogate, kl,
     clip_fraction, grad_norm, pairs). ``credit="agent"``: each CAV row's transition is a sample of its own, its
-    ratio and KL from its own log-likelihood, its advantage from its own R_ENV (see `pairs_of`)."""
-    pairs, advantages = pairs_of(groups, gate, generator, pairs_per_group, credit)
+    ratio and KL from its own log-likelihood, its advantage from its own R_ENV (see `pairs_of`); ``scale``: the
+    advantages' (`group_advantages`)."""
+    pairs, advantages = pairs_of(groups, gate, generator, pairs_per_group, credit, scale)
     weights = policy.diffusion.step_weights()  # (K,) chain order
     dims = policy.config.plan_steps * 2
     log = []
