@@ -56,7 +56,9 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   0-2: reward slopes +0.015, +0.006, +0.017 per iteration; held-out OR 48.6 ± 0.5 → 40.6 ± 4.7 % (45.8 / 36.7
   / 39.2, lower for every seed), CR 14.4 ± 0.5 → 13.9 ± 0.5 % (14.2 → 14.2, 14.2 → 14.2, 15.0 → 13.3: two
   CAVs of 120 fewer for one seed, equal for two), AS 8.2 → 8.5 m/s; on 30 training windows OR 47.2 → 42.5 %
-  but CR 11.7 ± 2.2 → 12.8 ± 0.5 %: the collision figure moves within the spread between seeds and episodes.
+  but CR 11.7 ± 2.2 → 12.8 ± 0.5 %. On all 60 held-out windows (--episodes 60): OR 47.1 ± 4.6 → 40.6 ± 3.2 %
+  (42.1 → 37.1, 51.3 → 43.3, 47.9 → 41.3), CR 18.8 ± 1.5 → 19.2 ± 2.2 % (17.1 → 16.7, 20.0 → 20.8, 19.2 →
+  20.0): the collision figure moves within the spread between seeds and episodes; off-road falls.
 """
 
 from __future__ import annotations
