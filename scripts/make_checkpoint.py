@@ -1,6 +1,6 @@
 """Generate SUMO demonstrations on many networks, pre-train the `small` planner, write networks/checkpoints/small.pt.
 
-    python scripts/make_checkpoint.py [--steps 6000] [--work runs/make_checkpoint]
+    python scripts/make_checkpoint.py [--steps 6000] [--work runs/make_checkpoint] [--data-only]
 
 Networks are built with SUMO's own tools (`scorp_sumo.train.networks`: netgenerate grids, spiders and
 random networks, randomTrips.py demand with random departures and sigma > 0). Training windows come
@@ -9,7 +9,9 @@ scripts/eval_pretrained.py scores come from --held-out-networks others, never se
 split, with each network's digest, is written to WORK/split.json and checked disjoint). The real WOMD
 record in ../shared/womd/ is never used here. The checkpoint is a model-only export (config, weights,
 normalizer, step; no optimizer state) that `Planner.from_checkpoint` loads with weights_only=True.
-Everything is seeded: a rerun writes the same demonstrations and trains the same weights.
+Everything is seeded: a rerun writes the same demonstrations and trains the same weights. --data-only
+writes the networks, windows and split.json and stops, leaving the shipped checkpoint as it is: what
+scripts/eval_pretrained.py and scripts/posttrain_experiment.py read, without the training run.
 """
 
 from __future__ import annotations
@@ -40,6 +42,7 @@ def main() -> None:
     parser.add_argument("--held-out-networks", type=int, default=6, help="generated held-out networks")
     parser.add_argument("--windows", type=int, default=600, help="training windows (9.1 s each)")
     parser.add_argument("--out", type=Path, default=CHECKPOINT, help="where the model-only checkpoint goes")
+    parser.add_argument("--data-only", action="store_true", help="write the data and split.json, train nothing")
     args = parser.parse_args()
     torch.set_num_threads(2)
     t0 = time.perf_counter()
@@ -57,6 +60,8 @@ def main() -> None:
     tmp.replace(args.work / "split.json")
     print(f"{len(train_cfgs)} training networks ({len(train_names)} windows), {len(held_cfgs)} held-out networks "
           f"({len(held_names)} windows) in {time.perf_counter() - t0:.0f} s -> {args.work / 'split.json'}")
+    if args.data_only:
+        return
     t0 = time.perf_counter()
     config = TrainConfig(preset="small", data=str(args.work / "train"), data_steps_every=10, steps=args.steps,
                          batch_size=16, lr=1e-3, out=str(args.work / "pretrain"), checkpoint_every=500,
