@@ -3,7 +3,8 @@
 One planning step = encode the scene once + K denoising steps for G candidates × N_a agents. The
 FLOPs of that same computation (torch.utils.flop_counter: matmuls only; the model computes no
 redundant work, see `scorp_sumo.planner.model.RelativeAttention`) divided by the measured rate of a
-large float32 matmul give the time the matmul work alone would take; the ratio measured / bound
+large float32 matmul (the faster of torch's two CPU kernel libraries, `matmul_rates`) give the time the
+matmul work alone would take; the ratio measured / bound
 says how far from compute-bound the rest (attention glue, gathers, small ops) is. Every figure is
 printed with 1 and with 2 threads. Then the post-training likelihood call: peak memory (resident set
 growth in a fresh process, planning's own peak left out) of log-likelihood + backward for a mini-batch of
@@ -18,12 +19,13 @@ sampling denoiser; its first, compiling call is left out of the timing) against 
 from __future__ import annotations
 
 import argparse
+import math
 import subprocess
 import sys
 import time
 
 import torch
-from torch.utils.flop_counter import FlopCounterMode
+from torch.utils.flop_counter import FlopCounterMode, register_flop_formula
 
 from scorp_sumo.planner import Planner, get_preset
 from scorp_sumo.scene import SceneContext
@@ -31,13 +33,28 @@ from scorp_sumo.train.pretrain import fit_normalizer, pretrain_loss
 from scorp_sumo.train.synthetic import SyntheticSceneDataset
 
 
-def matmul_rate(n: int = 2048, repeats: int = 5) -> float:
-    a, b = torch.randn(n, n), torch.randn(n, n)
-    a @ b
-    start = time.perf_counter()
-    for _ in range(repeats):
-        a @ b
-    return 2 * n**3 * repeats / (time.perf_counter() - start)
+def matmul_rates(n: int = 2048, repeats: int = 5) -> dict[str, float]:
+    """FLOP/s of an n x n float32 matmul through each CPU kernel library torch has: MKL (``a @ b``, torch's
+    default) and oneDNN (the planner's linear layers, `scorp_sumo.planner.model.Linear`). On AMD CPUs they
+    differ ~2x; the bound takes the faster, which is what the hardware can do."""
+    a, b, zero = torch.randn(n, n), torch.randn(n, n), torch.zeros(n)
+    kernels = {"mkl": lambda: a @ b}
+    if torch.backends.mkldnn.is_available():
+        kernels["onednn"] = lambda: torch.ops.mkldnn._linear_pointwise(a, b, zero, "none", [], "")
+    rates = {}
+    for name, kernel in kernels.items():
+        kernel()
+        start = time.perf_counter()
+        for _ in range(repeats):
+            kernel()
+        rates[name] = 2 * n**3 * repeats / (time.perf_counter() - start)
+    return rates
+
+
+def matmul_rate() -> tuple[float, str]:
+    """The best rate of `matmul_rates` and, for the printout, all of them."""
+    rates = matmul_rates()
+    return max(rates.values()), ", ".join(f"{name} {rate / 1e9:.0f}" for name, rate in rates.items())
 
 
 def timed(fn, repeats: int) -> float:
@@ -46,6 +63,12 @@ def timed(fn, repeats: int) -> float:
     for _ in range(repeats):
         fn()
     return (time.perf_counter() - start) / repeats
+
+
+@register_flop_formula(torch.ops.mkldnn._linear_pointwise)
+def onednn_linear_flops(x_shape, w_shape, *args, **kwargs) -> int:
+    """The planner's oneDNN linear layers count as the matmul they are (the counter knows only aten's)."""
+    return 2 * math.prod(x_shape) * w_shape[0]
 
 
 def flops(fn) -> int:
@@ -139,21 +162,21 @@ def run(args: argparse.Namespace) -> None:
             planner.plan(ctx, args.candidates, torch.Generator().manual_seed(0))
         repeats = 1 if name == "paper" else args.repeats
         work = flops(plan)
-        rate = matmul_rate()
+        rate, rates = matmul_rate()
         seconds = timed(plan, repeats)
         bound = work / rate
         print(f"{name}: plan B=1 G={args.candidates} A={cfg.num_agents} T_p={cfg.plan_steps} K={cfg.diffusion_steps}: "
-              f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP at {rate / 1e9:.1f} GFLOP/s -> matmul bound "
-              f"{bound * 1e3:.0f} ms, measured/bound {seconds / bound:.1f}")
+              f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP at {rate / 1e9:.1f} GFLOP/s ({rates}) -> matmul "
+              f"bound {bound * 1e3:.0f} ms, measured/bound {seconds / bound:.2f}")
         if args.compile:
             planner.compile_sampling()
             tick = time.perf_counter()
             plan()  # compiles
             first = time.perf_counter() - tick
-            rate = matmul_rate()
+            rate, _ = matmul_rate()
             seconds = timed(plan, repeats)
             print(f"{name}: compiled (first call {first:.0f} s): {seconds * 1e3:.0f} ms, at {rate / 1e9:.1f} "
-                  f"GFLOP/s measured/bound {seconds * rate / work:.1f}")
+                  f"GFLOP/s measured/bound {seconds * rate / work:.2f}")
     cfg = get_preset("small")
     planner = Planner(cfg)
     batches = SyntheticSceneDataset(cfg, args.train_batch, args.repeats + 1)
@@ -169,7 +192,7 @@ def run(args: argparse.Namespace) -> None:
         optimizer.step()
 
     work = flops(step)
-    rate = matmul_rate()
+    rate, _ = matmul_rate()
     seconds = timed(step, args.repeats)
     data_seconds = timed(lambda: batches[1], args.repeats)
     print(f"small: pre-training step batch {args.train_batch}: {seconds * 1e3:.0f} ms "

@@ -10,8 +10,9 @@ import torch
 
 from scorp_sumo.dynamics import ControlNormalizer, rollout
 from scorp_sumo.planner import PRESETS, Diffusion, Planner, PlannerConfig, get_preset
+from scorp_sumo.planner import model as model_module
 from scorp_sumo.planner.diffusion import log_snr_alpha_bar
-from scorp_sumo.planner.model import PlannerModel, gather
+from scorp_sumo.planner.model import POS_SCALE, SPEED_SCALE, PlannerModel, chunk_features, gather
 from scorp_sumo.train import SyntheticSceneDataset
 
 from conftest import TINY_PLANNER
@@ -188,13 +189,22 @@ def test_transition_log_prob_equals_the_full_chain_on_the_same_pairs(context) ->
     assert planner.model.denoiser.out.weight.grad.abs().sum() > 0
 
 
-def test_fast_attention_gives_the_plans_of_the_reference_attention(context) -> None:
+@pytest.mark.parametrize("padded", [False, True])
+def test_fast_attention_gives_the_plans_of_the_reference_attention(context, padded: bool) -> None:
     # The reference: keys and values materialised per (query, neighbour) and attention as a broadcast
-    # multiply-sum, written from the definition; the model's matmul forms must plan the same.
+    # multiply-sum, written from the definition; the model's matmul forms must plan the same, both where
+    # every neighbour is valid (masks skipped) and where a batch's padding makes the masks matter.
+    if padded:
+        context.agent_valid[1, -2:] = False
+        context.map_valid[1, 2:] = False
+        context.tl_valid[1] = False
+
     def reference(attn, x, kv, mask):
         q = attn.to_q(x).unflatten(-1, (attn.heads, -1))  # (..., Q, H, Dh)
         k, v = kv.unflatten(-1, (2, attn.heads, -1)).unbind(-3)  # (..., Q, K, H, Dh)
         logits = (q[..., None, :, :] * k).sum(-1) / math.sqrt(q.shape[-1])  # (..., Q, K, H)
+        if mask is None:
+            mask = torch.ones(logits.shape[:-1], dtype=torch.bool)
         logits = logits.masked_fill(~mask[..., None], torch.finfo(logits.dtype).min)
         w = logits.softmax(dim=-2) * mask[..., None]
         return attn.out((w[..., None] * v).sum(-3).flatten(-2))
@@ -214,7 +224,7 @@ def test_fast_attention_gives_the_plans_of_the_reference_attention(context) -> N
             a = block.attn
             originals[a] = (a.gathered, a.self_attend, a.cached)
             a.relative_cache = lambda rel, a=a: (a.to_rel(rel)[:, None],)
-            a.scene_cache = lambda tokens, rel, a=a: ((a.to_kv(tokens) + a.to_rel(rel))[:, None],)
+            a.scene_cache = lambda tokens, index, rel, a=a: ((a.to_kv(gather(tokens, index)) + a.to_rel(rel))[:, None],)
             a.self_attend = lambda h, rel_kv, mask, a=a: reference(a, h, a.to_kv(h)[..., None, :, :] + rel_kv[0], mask)
             a.cached = lambda h, kv, mask, a=a: reference(a, h, kv[0], mask)
         slow = planner.plan(context, num_candidates=2, generator=torch.Generator().manual_seed(7), return_chain=True)
@@ -267,9 +277,27 @@ def test_every_step_modulation_tables_denoise_as_the_per_call_modulation(context
                 - model.denoise(per_call, noisy, torch.full((b, 4), 4))).abs().max() > 1e-3
 
 
-def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context) -> None:
+def test_onednn_linear_layers_plan_as_torchs_own(context, monkeypatch) -> None:
+    # Without autograd the planner's linear layers (and an MLP's GELU) run as oneDNN calls above a size;
+    # with every layer forced through oneDNN the plans and likelihoods must be those of plain torch.
+    planner = perturbed()
+    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 1 << 62)
+    plain = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
+    calls = []
+    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0)
+    original = torch.ops.mkldnn._linear_pointwise
+    monkeypatch.setattr(torch.ops.mkldnn, "_linear_pointwise", lambda *a: calls.append(a[3]) or original(*a))
+    fused = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
+    assert "gelu" in calls and "none" in calls
+    assert (plain.states - fused.states).abs().max() < 1e-4
+    assert (plain.log_probs - fused.log_probs).abs().max() < 1e-3
+
+
+def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context, monkeypatch) -> None:
     # torch.compile'd sampling (Planner.compile_sampling) must give the eager plans, and keep doing so after
     # the weights change in place (an optimiser step): they are inputs of the compiled graph, not constants.
+    # Every linear layer at a size that takes oneDNN in eager (which the compiled graph must not take).
+    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0)
     eager, compiled = perturbed(), perturbed().compile_sampling()
     for _ in range(2):
         a = eager.plan(context, 3, torch.Generator().manual_seed(5), return_chain=True)
@@ -282,3 +310,18 @@ def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context) ->
                 p.add_(noise)
                 q.add_(noise)
     assert (a.states - perturbed().plan(context, 3, torch.Generator().manual_seed(5)).states).abs().max() > 1e-3
+
+
+def test_chunk_features_are_the_rollout_from_the_agents_own_frame() -> None:
+    # The denoiser's token features of a noisy chunk must be the kinematics of dynamics.rollout from
+    # (0, 0, heading 0, v0), scaled; headings past ±π included (rollout wraps them, the features do not).
+    g = torch.Generator().manual_seed(2)
+    speed = torch.rand(3, 4, generator=g) * 15  # (B, A)
+    controls = torch.randn(3, 4, 40, 2, generator=g) * torch.tensor([2.0, 0.8]) + torch.tensor([0.0, 0.6])
+    start = torch.zeros(3, 4, 4)
+    start[..., 3] = speed
+    states = rollout(start, controls, 0.1)  # (B, A, T, 4)
+    assert (controls[..., 1].cumsum(-1) * 0.1).abs().max() > math.pi  # some headings wrap
+    expected = torch.cat([states[..., :2] / POS_SCALE, torch.cos(states[..., 2:3]), torch.sin(states[..., 2:3]),
+                          states[..., 3:] / SPEED_SCALE], dim=-1)
+    torch.testing.assert_close(chunk_features(speed, controls, 0.1), expected, atol=2e-5, rtol=1e-5)

@@ -84,12 +84,16 @@ class Diffusion:
         chain, log_probs = [x], []
         for k in range(self.steps, 0, -1):
             step = torch.full(shape[:2], k, dtype=torch.long, device=device)  # (B, G)
-            mean, std = self.posterior(denoise(x, step), x, step)
+            # Every candidate is at step k: the posterior's coefficients are scalars (`posterior`'s values).
+            c0, ck, var = (float(t[k]) for t in (self.coef_clean, self.coef_noisy, self.posterior_var))
+            std = math.sqrt(var)
+            mean = torch.add(denoise(x, step) * c0, x, alpha=ck)  # (B, G, A, T, 2)
             noise = torch.randn(shape, generator=generator, device=device)
-            x = mean + std.clamp_min(sample_sigma_min) * noise  # (B, G, A, T, 2)
+            x = torch.add(mean, noise, alpha=max(std, sample_sigma_min))  # (B, G, A, T, 2)
             if return_chain:
                 chain.append(x)
-                log_probs.append(self.gaussian_log_prob(x, mean, std.clamp_min(logprob_sigma_min)))  # (B, G, A)
+                likelihood_std = torch.tensor(max(std, logprob_sigma_min), device=device)
+                log_probs.append(self.gaussian_log_prob(x, mean, likelihood_std))  # (B, G, A)
         if not return_chain:
             return x, None, None
         return x, torch.stack(chain, dim=2), torch.stack(log_probs, dim=2)

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
-from scorp_sumo.dynamics import ControlNormalizer, rollout
+from scorp_sumo.dynamics import ControlNormalizer
 from scorp_sumo.planner.presets import PlannerConfig
 from scorp_sumo.scene import SceneContext
 from scorp_sumo.scene_arrays import AGENT_TYPES, MAP_TYPES, TL_STATES
@@ -29,12 +29,65 @@ POS_SCALE = 30.0  # metres -> O(1) network inputs
 SPEED_SCALE = 10.0
 
 
-def mlp(d_in: int, d_hidden: int, d_out: int) -> nn.Sequential:
-    return nn.Sequential(nn.Linear(d_in, d_hidden), nn.GELU(), nn.Linear(d_hidden, d_out))
+ONEDNN_MIN_MACS = 1 << 21  # below this many multiply-adds a oneDNN call costs more than it saves (measured)
 
 
-def modulate(x: torch.Tensor, shift: torch.Tensor, scale: torch.Tensor) -> torch.Tensor:
-    return x * (1 + scale) + shift
+def onednn(x: torch.Tensor, weight: torch.Tensor) -> bool:
+    """Whether a linear layer on x may run as one oneDNN call: float32 on CPU without autograd or autocast
+    (planning and evaluation), and a matmul of at least ONEDNN_MIN_MACS. There oneDNN fuses the bias (and a
+    GELU) into its matmul, where torch's default fp32 path (MKL) takes extra passes over the output, and
+    on AMD CPUs it multiplies 2.2x faster than MKL (`scripts/bench_planner.py` prints both rates). Not
+    inside torch.compile, whose lowering of the oneDNN op wants frozen weights (`Planner.compile_sampling`
+    keeps them as inputs)."""
+    return (x.device.type == "cpu" and x.dtype == weight.dtype == torch.float32 and not torch.is_grad_enabled()
+            and x.numel() * weight.shape[0] >= ONEDNN_MIN_MACS and not torch.is_autocast_enabled("cpu")
+            and torch.backends.mkldnn.is_available() and not torch.compiler.is_compiling())
+
+
+class Linear(nn.Linear):
+    """nn.Linear (the same parameters and state dict) that runs through oneDNN where `onednn` allows."""
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        if onednn(x, self.weight):
+            return torch.ops.mkldnn._linear_pointwise(x, self.weight, self.bias, "none", [], "")
+        return super().forward(x)
+
+
+class MLP(nn.Sequential):
+    """Linear, GELU (erf), Linear, with the state dict of that nn.Sequential; the first linear and the GELU
+    are one oneDNN call where `onednn` allows."""
+
+    def __init__(self, d_in: int, d_hidden: int, d_out: int) -> None:
+        super().__init__(Linear(d_in, d_hidden), nn.GELU(), Linear(d_hidden, d_out))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        first = self[0]
+        if onednn(x, first.weight):
+            return self[2](torch.ops.mkldnn._linear_pointwise(x, first.weight, first.bias, "gelu", [], "none"))
+        return super().forward(x)
+
+
+def mlp(d_in: int, d_hidden: int, d_out: int) -> MLP:
+    return MLP(d_in, d_hidden, d_out)
+
+
+def modulate(x: torch.Tensor, shift: torch.Tensor, scale_plus_one: torch.Tensor) -> torch.Tensor:
+    """x * (1 + scale) + shift in one kernel; the tables of `Denoiser.step_modulations` hold 1 + scale."""
+    return torch.addcmul(shift, x, scale_plus_one)
+
+
+def scale_ones(like: torch.Tensor, chunks: int, scales: tuple[int, ...]) -> torch.Tensor:
+    """(chunks * D,) ones at the ``scales`` chunks, D = like.shape[-1]: added to a row of AdaLN modulation it
+    holds 1 + scale there, so `modulate` is one kernel per call, not three."""
+    ones = like.new_zeros(chunks, like.shape[-1])
+    ones[list(scales)] = 1
+    return ones.flatten()
+
+
+def all_or_none(mask: torch.Tensor) -> torch.Tensor | None:
+    """None where every entry is valid (the usual case after `SceneContext.trimmed`): attention then skips
+    the masking work, with the same result."""
+    return None if bool(mask.all()) else mask
 
 
 def relative_pose(query: torch.Tensor, key: torch.Tensor) -> torch.Tensor:
@@ -66,6 +119,19 @@ def nearest(query_pos: torch.Tensor, key_pos: torch.Tensor, key_valid: torch.Ten
     return index[..., :k], torch.isfinite(dist[..., :k])
 
 
+def chunk_features(speed: torch.Tensor, controls: torch.Tensor, dt: float) -> torch.Tensor:
+    """A control chunk rolled out from an agent's own frame (origin, heading 0, initial speed (...)) as the
+    denoiser's per-step features: controls (..., T, 2) physical -> (..., T, 5) x/POS_SCALE, y/POS_SCALE,
+    cos ψ, sin ψ, v/SPEED_SCALE. The kinematics of `dynamics.rollout`, keeping the cos and sin it needs
+    for the positions instead of wrapping ψ and taking them again."""
+    heading = torch.cumsum(controls[..., 1], dim=-1) * dt  # (..., T)
+    speed = speed[..., None] + torch.cumsum(controls[..., 0], dim=-1) * dt  # (..., T)
+    cos, sin = torch.cos(heading), torch.sin(heading)  # (..., T)
+    x = torch.cumsum(speed * cos, dim=-1) * (dt / POS_SCALE)  # (..., T)
+    y = torch.cumsum(speed * sin, dim=-1) * (dt / POS_SCALE)
+    return torch.stack([x, y, cos, sin, speed / SPEED_SCALE], dim=-1)  # (..., T, 5)
+
+
 def step_embedding(step: torch.Tensor, dim: int, max_period: float = 10_000.0) -> torch.Tensor:
     """Sinusoidal embedding of diffusion steps (...) -> (..., dim)."""
     half = dim // 2
@@ -89,23 +155,27 @@ class RelativeAttention(nn.Module):
     def __init__(self, dim: int, heads: int) -> None:
         super().__init__()
         self.heads = heads
-        self.to_q = nn.Linear(dim, dim)
-        self.to_kv = nn.Linear(dim, 2 * dim)
-        self.to_rel = nn.Linear(dim, 2 * dim, bias=False)
-        self.out = nn.Linear(dim, dim)
+        self.to_q = Linear(dim, dim)
+        self.to_kv = Linear(dim, 2 * dim)
+        self.to_rel = Linear(dim, 2 * dim, bias=False)
+        self.out = Linear(dim, dim)
 
     def _queries(self, x: torch.Tensor) -> torch.Tensor:
         q = self.to_q(x).unflatten(-1, (self.heads, -1))  # (..., Q, H, Dh)
         return q / math.sqrt(q.shape[-1])
 
     @staticmethod
-    def _weights(logits: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        """Softmax over the last dim; rows without any valid neighbour get zero weights, not an average of padding."""
+    def _weights(logits: torch.Tensor, mask: torch.Tensor | None) -> torch.Tensor:
+        """Softmax over the last dim; rows without any valid neighbour get zero weights, not an average of
+        padding. ``mask`` None: every neighbour is valid (`all_or_none`), no masking work."""
+        if mask is None:
+            return logits.softmax(dim=-1)
         logits = logits.masked_fill(~mask, torch.finfo(logits.dtype).min)
         return logits.softmax(dim=-1) * mask
 
-    def gathered(self, h: torch.Tensor, index: torch.Tensor, rel: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        """h (B, N, D) tokens, index (B, N, K) each query's neighbours, rel (B, N, K, D), mask (B, N, K)
+    def gathered(self, h: torch.Tensor, index: torch.Tensor, rel: torch.Tensor,
+                 mask: torch.Tensor | None) -> torch.Tensor:
+        """h (B, N, D) tokens, index (B, N, K) each query's neighbours, rel (B, N, K, D), mask (B, N, K) or None
         -> (B, N, D). Token logits come from one (N, N) matmul per head, picked at the neighbours; the
         weights are scattered back into an (N, N) matrix for the values (cheaper than gathering
         (N, K, 2D) keys and values when K is a good part of N)."""
@@ -117,7 +187,7 @@ class RelativeAttention(nn.Module):
         logits = (q @ keys.permute(0, 2, 3, 1)).gather(-1, picked)  # (B, H, N, K)
         q_rel = torch.einsum("bhne,hed->bnhd", q, w_k)  # (B, N, H, D)
         logits = logits + (q_rel @ rel.transpose(-1, -2)).transpose(1, 2)  # (B, H, N, K)
-        attn = self._weights(logits, mask[:, None])  # (B, H, N, K)
+        attn = self._weights(logits, None if mask is None else mask[:, None])  # (B, H, N, K)
         dense = attn.new_zeros(b, self.heads, n, n).scatter_add_(-1, picked, attn)  # (B, H, N, N)
         out = dense @ values.transpose(1, 2)  # (B, H, N, Dh)
         out = out.transpose(1, 2) + torch.einsum("bnhd,hed->bnhe", attn.transpose(1, 2) @ rel, w_v)  # (B, N, H, Dh)
@@ -129,31 +199,35 @@ class RelativeAttention(nn.Module):
         k, v = self.to_rel(rel).unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, A, A, H, Dh)
         return k.permute(0, 1, 3, 4, 2).contiguous(), v.permute(0, 1, 3, 2, 4).contiguous()
 
-    def scene_cache(self, tokens: torch.Tensor, rel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Keys and values of ``cached`` from each agent's K scene tokens (B, A, K, D) and their relative
-        embeddings (B, A, K, D), laid out once per plan: (B, A, H, Dh, K) and (B, A, H, K, Dh)."""
-        kv = self.to_kv(tokens) + self.to_rel(rel)  # (B, A, K, 2D)
+    def scene_cache(self, tokens: torch.Tensor, index: torch.Tensor,
+                    rel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Keys and values of ``cached`` from the scene tokens (B, N, D), each agent's K of them (index
+        (B, A, K)) and their relative embeddings (B, A, K, D), laid out once per plan: (B, A, H, Dh, K) and
+        (B, A, H, K, Dh). The N tokens are projected before the gather: once each, not once per agent."""
+        kv = gather(self.to_kv(tokens), index) + self.to_rel(rel)  # (B, A, K, 2D)
         k, v = kv.unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, A, K, H, Dh)
         return k.permute(0, 1, 3, 4, 2).contiguous(), v.permute(0, 1, 3, 2, 4).contiguous()
 
     def self_attend(self, h: torch.Tensor, rel_kv: tuple[torch.Tensor, torch.Tensor],
-                    mask: torch.Tensor) -> torch.Tensor:
-        """h (B, G, A, D) agent tokens, rel_kv from `relative_cache`, mask (B, 1, A, A) [query, key] -> (B, G, A, D)."""
+                    mask: torch.Tensor | None) -> torch.Tensor:
+        """h (B, G, A, D) agent tokens, rel_kv from `relative_cache`, mask (B, 1, A, A) [query, key] or None
+        -> (B, G, A, D)."""
         k_rel, v_rel = rel_kv  # (B, A, H, Dh, A), (B, A, H, A, Dh)
         q = self._queries(h).transpose(2, 3)  # (B, G, H, A, Dh)
         k, v = self.to_kv(h).unflatten(-1, (2, self.heads, -1)).unbind(-3)  # (B, G, A, H, Dh)
         logits = q @ k.permute(0, 1, 3, 4, 2)  # (B, G, H, A, A)
         logits = logits + (q.permute(0, 3, 2, 1, 4) @ k_rel).permute(0, 3, 2, 1, 4)  # (B, G, H, A, A)
-        attn = self._weights(logits, mask[:, :, None])  # (B, G, H, A, A)
+        attn = self._weights(logits, None if mask is None else mask[:, :, None])  # (B, G, H, A, A)
         out = attn @ v.transpose(2, 3)  # (B, G, H, A, Dh)
         out = out + (attn.permute(0, 3, 2, 1, 4) @ v_rel).permute(0, 3, 2, 1, 4)  # (B, G, H, A, Dh)
         return self.out(out.transpose(2, 3).flatten(-2))  # (B, G, A, D)
 
-    def cached(self, h: torch.Tensor, kv: tuple[torch.Tensor, torch.Tensor], mask: torch.Tensor) -> torch.Tensor:
-        """h (B, G, A, D), kv from `scene_cache`, mask (B, 1, A, K) -> (B, G, A, D)."""
+    def cached(self, h: torch.Tensor, kv: tuple[torch.Tensor, torch.Tensor],
+               mask: torch.Tensor | None) -> torch.Tensor:
+        """h (B, G, A, D), kv from `scene_cache`, mask (B, 1, A, K) or None -> (B, G, A, D)."""
         k, v = kv  # (B, A, H, Dh, K), (B, A, H, K, Dh)
         q = self._queries(h).permute(0, 2, 3, 1, 4)  # (B, A, H, G, Dh)
-        attn = self._weights(q @ k, mask[:, 0, :, None, None, :])  # (B, A, H, G, K)
+        attn = self._weights(q @ k, None if mask is None else mask[:, 0, :, None, None, :])  # (B, A, H, G, K)
         out = attn @ v  # (B, A, H, G, Dh)
         return self.out(out.permute(0, 3, 1, 2, 4).flatten(-2))  # (B, G, A, D)
 
@@ -167,7 +241,8 @@ class EncoderLayer(nn.Module):
         self.attn = RelativeAttention(dim, heads)
         self.mlp = mlp(dim, 4 * dim, dim)
 
-    def forward(self, x: torch.Tensor, index: torch.Tensor, rel: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    def forward(self, x: torch.Tensor, index: torch.Tensor, rel: torch.Tensor,
+                mask: torch.Tensor | None) -> torch.Tensor:
         x = x + self.attn.gathered(self.norm1(x), index, rel, mask)  # (B, N, D)
         return x + self.mlp(self.norm2(x))  # (B, N, D)
 
@@ -213,6 +288,7 @@ class SceneEncoder(nn.Module):
         valid = torch.cat([ctx.agent_valid, ctx.map_valid.any(-1), ctx.tl_valid], dim=1)  # (B, N)
         index, mask = nearest(pose[..., :2], pose[..., :2], valid, self.knn)  # (B, N, K)
         rel = self.rel(relative_pose(pose, gather(pose, index)))  # (B, N, K, D), shared by all layers
+        mask = all_or_none(mask)
         for layer in self.layers:
             x = layer(x, index, rel, mask)  # (B, N, D)
         return self.norm(x), pose, valid
@@ -250,12 +326,13 @@ class DenoiserBlock(nn.Module):
         self.norm2 = nn.LayerNorm(dim, elementwise_affine=not adaln)
         self.attn = RelativeAttention(dim, heads)
         self.mlp = mlp(dim, 4 * dim, dim)
-        self.modulation = nn.Sequential(nn.SiLU(), nn.Linear(dim, 6 * dim)) if adaln else None
+        self.modulation = nn.Sequential(nn.SiLU(), Linear(dim, 6 * dim)) if adaln else None
 
-    def forward(self, x: torch.Tensor, mod: torch.Tensor | None, mask: torch.Tensor,
+    def forward(self, x: torch.Tensor, mod: torch.Tensor | None, mask: torch.Tensor | None,
                 rel_kv: tuple[torch.Tensor, torch.Tensor] | None,
                 scene_kv: tuple[torch.Tensor, torch.Tensor] | None) -> torch.Tensor:
-        """x (B, G, A, D), mod (B, G or 1, A, 6D) this block's AdaLN modulation (None without AdaLN);
+        """x (B, G, A, D), mod (B, G or 1, A, 6D) this block's AdaLN modulation, its scales as 1 + scale
+        (None without AdaLN);
         self-attention when scene_kv is None (rel_kv from `RelativeAttention.relative_cache`), else
         cross-attention to the cached scene (`RelativeAttention.scene_cache`)."""
         if mod is not None:
@@ -267,8 +344,8 @@ class DenoiserBlock(nn.Module):
         if mod is None:
             x = x + a
             return x + self.mlp(self.norm2(x))  # (B, G, A, D)
-        x = x + gate1 * a
-        return x + gate2 * self.mlp(modulate(self.norm2(x), shift2, scale2))  # (B, G, A, D)
+        x = torch.addcmul(x, gate1, a)  # (B, G, A, D)
+        return torch.addcmul(x, gate2, self.mlp(modulate(self.norm2(x), shift2, scale2)))  # (B, G, A, D)
 
 
 def per_candidate(table: torch.Tensor, which: torch.Tensor | None) -> torch.Tensor:
@@ -284,14 +361,15 @@ class SceneEncoding:
     """Everything the denoiser needs that does not depend on the noisy chunk: computed once per plan
     and reused for all candidates and denoising steps. Batch dims are (B, 1) so G broadcasts."""
 
-    agent_tokens: torch.Tensor  # (B, 1, A, D) encoder output for each agent
+    agent_embed: torch.Tensor  # (B, 1, A, D) the denoiser's agent_in of the encoder output for each agent
     agent_speed: torch.Tensor  # (B, 1, A) initial speed of the rollout in each agent's frame
     road: torch.Tensor  # (B, 1, A, D) MLP-Mixer road feature
-    self_mask: torch.Tensor  # (B, 1, A, A)
-    cross_mask: torch.Tensor  # (B, 1, A, K)
+    self_mask: torch.Tensor | None  # (B, 1, A, A); None: all valid (`all_or_none`)
+    cross_mask: torch.Tensor | None  # (B, 1, A, K); None: all valid
     rel_kv: list[tuple[torch.Tensor, torch.Tensor] | None]  # per self block: RelativeAttention.relative_cache
     scene_kv: list[tuple[torch.Tensor, torch.Tensor] | None]  # per cross block: RelativeAttention.scene_cache
-    # AdaLN modulation of every step 1..K per modulated layer (blocks, then the final norm), (B, K, A, E):
+    # AdaLN modulation (scales as 1 + scale) of every step 1..K per modulated layer (blocks, then the final
+    # norm), (B, K, A, E):
     # a plan's K denoising calls need them all, so they are one matmul per layer instead of K (`step_modulations`).
     modulation: list[torch.Tensor] | None = None
 
@@ -303,14 +381,14 @@ class Denoiser(nn.Module):
         self.cfg = cfg
         self.step_mlp = mlp(d, d, d)
         self.traj_in = mlp(cfg.plan_steps * 7, d, d)
-        self.agent_in = nn.Linear(d, d)
+        self.agent_in = Linear(d, d)
         self.rel_agent = mlp(5, d, d)
         self.rel_scene = mlp(5, d, d)
         self.mixer = RoadMixer(cfg.mixer_tokens, d, cfg.mixer_token_hidden, cfg.mixer_channel_hidden)
         self.blocks = nn.ModuleList(DenoiserBlock(d, cfg.heads, cfg.adaln) for _ in range(2 * cfg.denoiser_rounds))
         self.final_norm = nn.LayerNorm(d, elementwise_affine=not cfg.adaln)
-        self.final_modulation = nn.Sequential(nn.SiLU(), nn.Linear(d, 2 * d)) if cfg.adaln else None
-        self.out = nn.Linear(d, cfg.plan_steps * 2)
+        self.final_modulation = nn.Sequential(nn.SiLU(), Linear(d, 2 * d)) if cfg.adaln else None
+        self.out = Linear(d, cfg.plan_steps * 2)
 
     def prepare(self, ctx: SceneContext, tokens: torch.Tensor, pose: torch.Tensor,
                 valid: torch.Tensor) -> SceneEncoding:
@@ -319,7 +397,6 @@ class Denoiser(nn.Module):
         self_rel = self.rel_agent(relative_pose(agent_pose, agent_pose[:, None].expand(-1, a, -1, -1)))  # (B,A,A,D)
         self_mask = ctx.agent_valid[:, None, :].expand(-1, a, -1)  # (B, A, A)
         index, cross_mask = nearest(agent_pose[..., :2], pose[..., :2], valid, self.cfg.cross_knn)  # (B, A, K)
-        near_tokens = gather(tokens, index)  # (B, A, K, D)
         cross_rel = self.rel_scene(relative_pose(agent_pose, gather(pose, index)))  # (B, A, K, D)
         # The mixer densifies the nearest *road* tokens (polylines only).
         is_road = torch.zeros_like(valid)
@@ -335,27 +412,27 @@ class Denoiser(nn.Module):
                 scene_kv.append(None)
             else:  # cross-attention to the scene: keys/values are fixed for the whole plan
                 rel_kv.append(None)
-                scene_kv.append(block.attn.scene_cache(near_tokens, cross_rel))
+                scene_kv.append(block.attn.scene_cache(tokens, index, cross_rel))
+        self_mask, cross_mask = all_or_none(self_mask[:, None]), all_or_none(cross_mask[:, None])
         return SceneEncoding(
-            agent_tokens=tokens[:, None, :a], agent_speed=ctx.agent_speed[:, None], road=road[:, None],
-            self_mask=self_mask[:, None], cross_mask=cross_mask[:, None], rel_kv=rel_kv, scene_kv=scene_kv)
+            agent_embed=self.agent_in(tokens[:, None, :a]), agent_speed=ctx.agent_speed[:, None], road=road[:, None],
+            self_mask=self_mask, cross_mask=cross_mask, rel_kv=rel_kv, scene_kv=scene_kv)
 
     def step_modulations(self, road: torch.Tensor, steps: torch.Tensor) -> list[torch.Tensor]:
         """AdaLN modulation of each modulated layer (the blocks, then the final norm) for diffusion steps (U,)
-        and road features (B, 1, A, D): (B, U, A, E) each."""
+        and road features (B, 1, A, D): (B, U, A, E) each, its scale chunks as 1 + scale (`modulate`)."""
         cond = self.step_mlp(step_embedding(steps, self.cfg.dim))[:, None] + road  # (B, U, A, D)
-        return [block.modulation(cond) for block in self.blocks] + [self.final_modulation(cond)]
+        block_ones = scale_ones(cond, 6, (1, 4))  # shift1, scale1, gate1, shift2, scale2, gate2
+        tables = [block.modulation(cond) + block_ones for block in self.blocks]  # (B, U, A, 6D) each
+        return tables + [self.final_modulation(cond) + scale_ones(cond, 2, (1,))]  # shift, scale: (B, U, A, 2D)
 
     def forward(self, enc: SceneEncoding, noisy: torch.Tensor, step: torch.Tensor,
                 normalizer: ControlNormalizer) -> torch.Tensor:
         """noisy normalised controls (B, G, A, T, 2), step (B, G) in 1..K -> clean chunk (B, G, A, T, 2)."""
-        start = torch.zeros(noisy.shape[:3] + (4,), dtype=noisy.dtype, device=noisy.device)  # (B, G, A, 4)
-        start[..., 3] = enc.agent_speed
-        states = rollout(start, normalizer.denormalize(noisy), self.cfg.dt)  # (B, G, A, T, 4) own frame
-        feats = torch.cat([states[..., :2] / POS_SCALE, torch.cos(states[..., 2:3]), torch.sin(states[..., 2:3]),
-                           states[..., 3:] / SPEED_SCALE, noisy], dim=-1)  # (B, G, A, T, 7)
+        rolled = chunk_features(enc.agent_speed, normalizer.denormalize(noisy), self.cfg.dt)  # (B, G, A, T, 5)
+        feats = torch.cat([rolled, noisy], dim=-1)  # (B, G, A, T, 7)
         steps, which = torch.unique(step, return_inverse=True)  # (U,), (B, G)
-        x = self.traj_in(feats.flatten(-2)) + self.agent_in(enc.agent_tokens)  # (B, G, A, D)
+        x = self.traj_in(feats.flatten(-2)) + enc.agent_embed  # (B, G, A, D)
         if self.cfg.adaln:  # the modulation depends on (step, agent) only: per distinct step, not per candidate
             tables = ([m[:, steps - 1] for m in enc.modulation] if enc.modulation is not None
                       else self.step_modulations(enc.road, steps))  # (B, U, A, E) per layer

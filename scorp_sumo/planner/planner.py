@@ -41,8 +41,10 @@ class Planner(nn.Module):
 
     def compile_sampling(self, **options) -> Planner:
         """Plan through ``torch.compile`` (``options`` go to it): fused elementwise kernels and no per-operation
-        Python: 1.4-1.8x faster planning for the small preset on a 2-core CPU (scripts/bench_planner.py --compile),
-        after a first call that compiles (~45 s on 2 cores; cached on disk afterwards). Only sampling is
+        Python: 1.4x faster planning for the small preset on a 2-core CPU (29 -> 21 ms, scripts/bench_planner.py
+        --compile), after a first call that compiles (2-45 s; cached on disk afterwards). For the paper preset
+        eager planning is faster where oneDNN outruns MKL (AMD CPUs: 502 against 832 ms), as the compiled graph
+        multiplies through MKL (see `model.onednn`). Only sampling is
         compiled; the log-likelihood calls with gradients stay eager. The weights stay inputs of the compiled
         graph, so updates in place (an optimiser step, load_state_dict) are planned with. Returns self."""
         self._compiled_denoise = torch.compile(self.model.denoise, **options)
@@ -68,10 +70,12 @@ class Planner(nn.Module):
         """The denoiser over the ``agents`` slots of the full batch: the network sees only the slots of the
         trimmed scene encoded in ``enc`` (padding costs nothing); padded slots are predicted as zeros.
         ``sampling``: through the compiled denoiser where `compile_sampling` was called."""
-        kept = enc.agent_tokens.shape[2]
+        kept = enc.agent_embed.shape[2]
         network = self._compiled_denoise if sampling and self._compiled_denoise is not None else self.model.denoise
 
         def denoise(noisy: torch.Tensor, step: torch.Tensor) -> torch.Tensor:
+            if kept == agents:
+                return network(enc, noisy, step)  # (B, G, A, T, 2)
             clean = network(enc, noisy[:, :, :kept], step)  # (B, G, A_kept, T, 2)
             return nn.functional.pad(clean, (0, 0, 0, 0, 0, agents - kept))  # (B, G, A, T, 2)
 
