@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from pathlib import Path
 
 import pytest
 import torch
@@ -13,6 +14,7 @@ from scorp_sumo.planner import PRESETS, Diffusion, Planner, PlannerConfig, get_p
 from scorp_sumo.planner import model as model_module
 from scorp_sumo.planner.diffusion import log_snr_alpha_bar
 from scorp_sumo.planner.model import POS_SCALE, SPEED_SCALE, PlannerModel, chunk_features, gather
+from scorp_sumo.scene import SceneContext
 from scorp_sumo.train import SyntheticSceneDataset
 
 from conftest import TINY_PLANNER
@@ -325,3 +327,20 @@ def test_chunk_features_are_the_rollout_from_the_agents_own_frame() -> None:
     expected = torch.cat([states[..., :2] / POS_SCALE, torch.cos(states[..., 2:3]), torch.sin(states[..., 2:3]),
                           states[..., 3:] / SPEED_SCALE], dim=-1)
     torch.testing.assert_close(chunk_features(speed, controls, 0.1), expected, atol=2e-5, rtol=1e-5)
+
+
+@pytest.mark.parametrize("onednn", [False, True])
+def test_plans_are_those_of_the_planner_before_the_speed_ups(monkeypatch, onednn: bool) -> None:
+    # tests/data/reference_plans.pt: a tiny planner's weights, a padded scene and the plans the code of
+    # commit eb03ed9 made of them (scripts/make_reference_plans.py); today's code must plan the same for
+    # the same seed, through torch's linear layers and through oneDNN's.
+    ref = torch.load(Path(__file__).parent / "data" / "reference_plans.pt", weights_only=True)
+    planner = Planner(PlannerConfig.from_dict(ref["config"]), normalizer=ControlNormalizer.from_dict(ref["normalizer"]))
+    planner.model.load_state_dict(ref["model"])
+    context = SceneContext(**ref["context"])
+    assert not bool(context.agent_valid.all())  # a batch with padding: the masked paths count
+    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0 if onednn else 1 << 62)
+    out = planner.eval().plan(context, 3, torch.Generator().manual_seed(7), return_chain=True, sample_sigma_min=0.2)
+    valid = context.agent_valid[:, None, :, None, None]
+    assert ((out.states - ref["states"]).abs() * valid).max() < 1e-4
+    assert ((out.log_probs - ref["log_probs"]).abs() * context.agent_valid[:, None, None]).max() < 1e-3
