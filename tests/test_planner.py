@@ -295,6 +295,26 @@ def test_onednn_linear_layers_plan_as_torchs_own(context, monkeypatch) -> None:
     assert (plain.log_probs - fused.log_probs).abs().max() < 1e-3
 
 
+def test_onednn_linear_layers_give_torchs_gradients(context, monkeypatch) -> None:
+    # With autograd (pre-training, the post-training likelihood) the oneDNN linear layers have their own
+    # backward: the log-likelihood's gradient for every parameter must be plain torch's.
+    planner = perturbed()
+    out = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
+    candidate, position = torch.tensor([[0, 2, 1, 2]]).expand(2, -1), torch.tensor([[0, 7, 19, 3]]).expand(2, -1)
+
+    def gradients(threshold: int) -> list[torch.Tensor]:
+        monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", threshold)
+        planner.zero_grad()
+        agents = context.agent_valid & context.agent_controlled
+        planner.transition_log_prob(context, out.chain, candidate, position, agents).sum().backward()
+        return [p.grad.clone() for p in planner.parameters()]
+
+    plain, fused = gradients(1 << 62), gradients(0)
+    assert sum(bool(g.abs().max() > 0) for g in plain) > len(plain) // 2
+    for a, b in zip(plain, fused, strict=True):
+        torch.testing.assert_close(b, a, atol=1e-4, rtol=1e-3)
+
+
 def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context, monkeypatch) -> None:
     # torch.compile'd sampling (Planner.compile_sampling) must give the eager plans, and keep doing so after
     # the weights change in place (an optimiser step): they are inputs of the compiled graph, not constants.

@@ -33,37 +33,70 @@ ONEDNN_MIN_MACS = 1 << 21  # below this many multiply-adds a oneDNN call costs m
 
 
 def onednn(x: torch.Tensor, weight: torch.Tensor) -> bool:
-    """Whether a linear layer on x may run as one oneDNN call: float32 on CPU without autograd or autocast
-    (planning and evaluation), and a matmul of at least ONEDNN_MIN_MACS. There oneDNN fuses the bias (and a
-    GELU) into its matmul, where torch's default fp32 path (MKL) takes extra passes over the output, and
-    on AMD CPUs it multiplies 2.2x faster than MKL (`scripts/bench_planner.py` prints both rates). Not
+    """Whether a linear layer on x may run through oneDNN: float32 on CPU without autocast, and a matmul of at
+    least ONEDNN_MIN_MACS. On AMD CPUs oneDNN's fp32 matmul runs 2.2x MKL's, which torch uses otherwise
+    (`scripts/bench_planner.py` prints both rates), and it fuses the bias (and a GELU) into its matmul. Not
     inside torch.compile, whose lowering of the oneDNN op wants frozen weights (`Planner.compile_sampling`
     keeps them as inputs)."""
-    return (x.device.type == "cpu" and x.dtype == weight.dtype == torch.float32 and not torch.is_grad_enabled()
+    return (x.device.type == "cpu" and x.dtype == weight.dtype == torch.float32
             and x.numel() * weight.shape[0] >= ONEDNN_MIN_MACS and not torch.is_autocast_enabled("cpu")
             and torch.backends.mkldnn.is_available() and not torch.compiler.is_compiling())
+
+
+def onednn_linear(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None,
+                  activation: str = "none") -> torch.Tensor:
+    """x (..., I) @ weight (O, I)ᵀ + bias (O,), then ``activation`` ("none" or "gelu", erf) fused: (..., O)."""
+    return torch.ops.mkldnn._linear_pointwise(x, weight, bias, activation, [], "none" if activation == "gelu" else "")
+
+
+class OneDNNLinear(torch.autograd.Function):
+    """`onednn_linear` with its gradients as oneDNN matmuls too: the training and likelihood calls get the
+    same kernel as planning."""
+
+    @staticmethod
+    def forward(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None) -> torch.Tensor:
+        return onednn_linear(x, weight, bias)
+
+    @staticmethod
+    def setup_context(ctx, inputs, output) -> None:
+        x, weight, bias = inputs
+        ctx.save_for_backward(x, weight)
+        ctx.has_bias = bias is not None
+
+    @staticmethod
+    @torch.autograd.function.once_differentiable
+    def backward(ctx, grad: torch.Tensor):
+        x, weight = ctx.saved_tensors
+        rows = grad.reshape(-1, grad.shape[-1])  # (R, O)
+        grad_x = onednn_linear(grad, weight.t(), None) if ctx.needs_input_grad[0] else None  # (..., I)
+        grad_w = (onednn_linear(rows.t(), x.reshape(-1, x.shape[-1]).t(), None)  # (O, I)
+                  if ctx.needs_input_grad[1] else None)
+        grad_b = rows.sum(0) if ctx.has_bias and ctx.needs_input_grad[2] else None  # (O,)
+        return grad_x, grad_w, grad_b
 
 
 class Linear(nn.Linear):
     """nn.Linear (the same parameters and state dict) that runs through oneDNN where `onednn` allows."""
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        if onednn(x, self.weight):
-            return torch.ops.mkldnn._linear_pointwise(x, self.weight, self.bias, "none", [], "")
-        return super().forward(x)
+        if not onednn(x, self.weight):
+            return super().forward(x)
+        if torch.is_grad_enabled():
+            return OneDNNLinear.apply(x, self.weight, self.bias)
+        return onednn_linear(x, self.weight, self.bias)
 
 
 class MLP(nn.Sequential):
-    """Linear, GELU (erf), Linear, with the state dict of that nn.Sequential; the first linear and the GELU
-    are one oneDNN call where `onednn` allows."""
+    """Linear, GELU (erf), Linear, with the state dict of that nn.Sequential; without autograd the first
+    linear and the GELU are one oneDNN call where `onednn` allows."""
 
     def __init__(self, d_in: int, d_hidden: int, d_out: int) -> None:
         super().__init__(Linear(d_in, d_hidden), nn.GELU(), Linear(d_hidden, d_out))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         first = self[0]
-        if onednn(x, first.weight):
-            return self[2](torch.ops.mkldnn._linear_pointwise(x, first.weight, first.bias, "gelu", [], "none"))
+        if onednn(x, first.weight) and not torch.is_grad_enabled():
+            return self[2](onednn_linear(x, first.weight, first.bias, "gelu"))
         return super().forward(x)
 
 
