@@ -274,6 +274,11 @@ def test_every_step_modulation_tables_denoise_as_the_per_call_modulation(context
         for step in (mixed, torch.full((b, 4), 3)):
             torch.testing.assert_close(model.denoise(tables, noisy, step), model.denoise(per_call, noisy, step),
                                        atol=1e-5, rtol=1e-4)
+        # One candidate per scene at its own step (a training or likelihood mini-batch): the per-call path
+        # modulates each candidate at its step instead of making a table per distinct step.
+        own = torch.tensor([[2], [9]])  # (B, 1)
+        torch.testing.assert_close(model.denoise(tables, noisy[:, :1], own), model.denoise(per_call, noisy[:, :1], own),
+                                   atol=1e-5, rtol=1e-4)
         # Neighbouring steps predict differently, so the equality above catches a table row off by one.
         assert (model.denoise(tables, noisy, torch.full((b, 4), 3))
                 - model.denoise(per_call, noisy, torch.full((b, 4), 4))).abs().max() > 1e-3
@@ -364,3 +369,33 @@ def test_plans_are_those_of_the_planner_before_the_speed_ups(monkeypatch, onednn
     valid = context.agent_valid[:, None, :, None, None]
     assert ((out.states - ref["states"]).abs() * valid).max() < 1e-4
     assert ((out.log_probs - ref["log_probs"]).abs() * context.agent_valid[:, None, None]).max() < 1e-3
+
+
+def test_likelihood_of_pairs_sharing_scenes_equals_one_scene_row_per_pair(context) -> None:
+    # A post-training mini-batch encodes each distinct scene once and selects its rows per pair
+    # (SceneEncoding.select); log-likelihoods and their gradients must be those of one scene row per pair.
+    planner = perturbed()
+    out = planner.plan(context, 3, torch.Generator().manual_seed(6), return_chain=True)  # (B=2, G=3, ...)
+    row = torch.tensor([1, 0, 1, 1, 0])  # the scene of each pair
+    cand, pos = torch.tensor([[2], [0], [1], [2], [1]]), torch.tensor([[4], [19], [0], [11], [7]])  # (P, 1)
+    chain = out.chain[row, cand[:, 0]][:, None]  # (P, 1, K+1, A, T, 2)
+    agents = (context.agent_valid & context.agent_controlled)[row]  # (P, A)
+    per_pair = SceneContext.cat([SceneContext(**{f.name: None if getattr(context, f.name) is None
+                                                 else getattr(context, f.name)[r:r + 1]
+                                                 for f in dataclasses.fields(context)}) for r in row.tolist()])
+
+    def likelihood(shared: bool) -> tuple[torch.Tensor, list[torch.Tensor]]:
+        planner.zero_grad()
+        first = torch.zeros_like(pos)
+        if shared:
+            encoding = planner.model.encode(context.trimmed()).select(row)
+            logp = planner.transition_log_prob(context, chain, first, pos, agents, encoding)
+        else:
+            logp = planner.transition_log_prob(per_pair, chain, first, pos, agents)
+        (logp * torch.arange(1.0, 6.0)[:, None]).sum().backward()
+        return logp.detach(), [p.grad.clone() for p in planner.parameters()]
+
+    (a, grads_a), (b, grads_b) = likelihood(True), likelihood(False)
+    torch.testing.assert_close(a, b, atol=1e-3, rtol=1e-5)
+    for ga, gb in zip(grads_a, grads_b, strict=True):
+        torch.testing.assert_close(ga, gb, atol=1e-4, rtol=1e-3)

@@ -406,6 +406,21 @@ class SceneEncoding:
     # a plan's K denoising calls need them all, so they are one matmul per layer instead of K (`step_modulations`).
     modulation: list[torch.Tensor] | None = None
 
+    def select(self, rows: torch.Tensor) -> SceneEncoding:
+        """The encoding with batch rows ``rows`` (R,) long of this one: scenes encoded once for several pairs
+        (a post-training mini-batch); gradients flow back to the shared rows."""
+        def pick(x: torch.Tensor | None) -> torch.Tensor | None:
+            return None if x is None else x.index_select(0, rows)
+
+        def pick_pair(kv: tuple[torch.Tensor, torch.Tensor] | None) -> tuple[torch.Tensor, torch.Tensor] | None:
+            return None if kv is None else (pick(kv[0]), pick(kv[1]))
+
+        return SceneEncoding(
+            agent_embed=pick(self.agent_embed), agent_speed=pick(self.agent_speed), road=pick(self.road),
+            self_mask=pick(self.self_mask), cross_mask=pick(self.cross_mask),
+            rel_kv=[pick_pair(kv) for kv in self.rel_kv], scene_kv=[pick_pair(kv) for kv in self.scene_kv],
+            modulation=None if self.modulation is None else [pick(m) for m in self.modulation])
+
 
 class Denoiser(nn.Module):
     def __init__(self, cfg: PlannerConfig) -> None:
@@ -453,8 +468,9 @@ class Denoiser(nn.Module):
 
     def step_modulations(self, road: torch.Tensor, steps: torch.Tensor) -> list[torch.Tensor]:
         """AdaLN modulation of each modulated layer (the blocks, then the final norm) for diffusion steps (U,)
-        and road features (B, 1, A, D): (B, U, A, E) each, its scale chunks as 1 + scale (`modulate`)."""
-        cond = self.step_mlp(step_embedding(steps, self.cfg.dim))[:, None] + road  # (B, U, A, D)
+        or (B, G) and road features (B, 1, A, D): (B, U or G, A, E) each, its scale chunks as 1 + scale
+        (`modulate`)."""
+        cond = self.step_mlp(step_embedding(steps, self.cfg.dim)).unsqueeze(-2) + road  # (B, U or G, A, D)
         block_ones = scale_ones(cond, 6, (1, 4))  # shift1, scale1, gate1, shift2, scale2, gate2
         tables = [block.modulation(cond) + block_ones for block in self.blocks]  # (B, U, A, 6D) each
         return tables + [self.final_modulation(cond) + scale_ones(cond, 2, (1,))]  # shift, scale: (B, U, A, 2D)
@@ -466,10 +482,17 @@ class Denoiser(nn.Module):
         feats = torch.cat([rolled, noisy], dim=-1)  # (B, G, A, T, 7)
         steps, which = torch.unique(step, return_inverse=True)  # (U,), (B, G)
         x = self.traj_in(feats.flatten(-2)) + enc.agent_embed  # (B, G, A, D)
-        if self.cfg.adaln:  # the modulation depends on (step, agent) only: per distinct step, not per candidate
-            tables = ([m[:, steps - 1] for m in enc.modulation] if enc.modulation is not None
-                      else self.step_modulations(enc.road, steps))  # (B, U, A, E) per layer
-            mods = [per_candidate(t, None if len(steps) == 1 else which) for t in tables]  # (B, G or 1, A, E)
+        # The modulation depends on (step, agent) only: computed per distinct step where there are fewer of
+        # those than candidates (planning: all K tables made once per plan; a whole chain's likelihood), per
+        # candidate otherwise (training and likelihood mini-batches: one step each, U of them in the batch).
+        if self.cfg.adaln and enc.modulation is not None:
+            mods = [per_candidate(m[:, steps - 1], None if len(steps) == 1 else which)
+                    for m in enc.modulation]  # (B, G or 1, A, E) per layer
+        elif self.cfg.adaln and len(steps) < step.shape[1]:
+            mods = [per_candidate(t, None if len(steps) == 1 else which)
+                    for t in self.step_modulations(enc.road, steps)]  # (B, G or 1, A, E) per layer
+        elif self.cfg.adaln:
+            mods = self.step_modulations(enc.road, step)  # (B, G, A, E) per layer
         else:  # ablation: the step enters the tokens; the road only through cross-attention
             x = x + self.step_mlp(step_embedding(steps, self.cfg.dim))[which][..., None, :]  # (B, G, A, D)
             mods = [None] * (len(self.blocks) + 1)

@@ -114,8 +114,10 @@ class Planner(nn.Module):
         """Log-likelihood (B, P) of P sampled (candidate, chain position) transitions per scene under the
         current weights, with grad, summed over the agents in ``agents`` (B, A) bool (the controlled, valid
         ones: the policy's actions). chain (B, G, K+1, A, T_p, 2); candidate, position (B, P) long.
-        ``encoding``: the scene encoded by these weights already (``model.encode(context.trimmed())``), to share
-        it between calls. ``per_agent``: (B, P, A), each agent's own (0 outside ``agents``), not summed."""
+        ``encoding``: the scenes encoded by these weights already, one row per pair row of ``chain``
+        (``model.encode(context.trimmed())``, or its `SceneEncoding.select` where pairs share scenes: then
+        ``context`` holds the distinct scenes and serves only for the agent slots), to share it between calls.
+        ``per_agent``: (B, P, A), each agent's own (0 outside ``agents``), not summed."""
         enc = self.model.encode(context.trimmed()) if encoding is None else encoding
         log_p = self.diffusion.transition_log_prob(self._denoise(enc, context.agent_valid.shape[1]), chain,
                                                    candidate, position,

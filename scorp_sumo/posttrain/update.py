@@ -156,16 +156,20 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
         batch, adv = pairs[start:start + batch_size], advantages[start:start + batch_size]  # (P, 3), (P,)
         mine = [groups[i] for i in batch[:, 0].tolist()]
         cand, pos = batch[:, 1].tolist(), batch[:, 2:3]  # pair p: candidate cand[p]'s transition pos[p]
-        context = SceneContext.cat([g.context for g in mine])  # one scene row per pair: one batched encode
+        scenes, row = torch.unique(batch[:, 0], return_inverse=True)  # the batch's scenes (U,), each pair's (P,)
+        context = SceneContext.cat([groups[i].context for i in scenes.tolist()])  # U scenes: one batched encode
+        encoding = policy.model.encode(context.trimmed()).select(row)  # one row per pair, shared per scene
         chain = torch.cat([g.chain[:, c] for g, c in zip(mine, cand, strict=True)])[:, None]  # (P, 1, K+1, A, T_p, 2)
         agents = torch.cat([g.agents for g in mine])  # (P, A)
         first = torch.zeros_like(pos)  # (P, 1): the one candidate of each row
         step_weights = weights[batch[:, 2]]  # (P,)
         if credit == "scene":
             scale = torch.tensor([likelihood_scale(g.agents[0], dims, likelihood) for g in mine])  # (P,)
-            logp = scale * policy.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
+            logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, encoding)[:, 0]  # (P,)
             with torch.no_grad():
-                logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents)[:, 0]  # (P,)
+                reference_encoding = reference.model.encode(context.trimmed()).select(row)
+                logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents,
+                                                                 reference_encoding)[:, 0]  # (P,)
             logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
                                             for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
         else:  # one sample per kept CAV row of each pair
@@ -173,10 +177,12 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
             if not bool(taking.any()):
                 continue
             scale = likelihood_scale(torch.ones(1, dtype=torch.bool), dims, likelihood)  # one CAV's controls
-            logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, per_agent=True)[:, 0]
+            logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, encoding,
+                                                      per_agent=True)[:, 0]  # (P, A)
             with torch.no_grad():
+                reference_encoding = reference.model.encode(context.trimmed()).select(row)
                 logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents,
-                                                                 per_agent=True)[:, 0]  # (P, A)
+                                                                 reference_encoding, per_agent=True)[:, 0]  # (P, A)
             logp_old = scale * torch.stack([g.log_probs[0, c, int(k)]
                                             for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P, A)
             logp, logp_ref, logp_old = logp[taking], logp_ref[taking], logp_old[taking]  # (S,)
