@@ -171,7 +171,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
         print(f"scorp train: error: {err}", file=sys.stderr)
         return 1
     unit = "iterations" if config.method == "vggrpo" else "epochs"
-    print(f"post-trained ({config.method}) {len(rows)} {unit} -> {Path(config.out) / 'last.pt'}")
+    resumed = f" (resumed: {config.iterations} in all)" if len(rows) < config.iterations else ""
+    print(f"post-trained ({config.method}) {len(rows)} {unit}{resumed} -> {Path(config.out) / 'last.pt'}")
     return 0
 
 

@@ -59,6 +59,13 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   but CR 11.7 ± 2.2 → 12.8 ± 0.5 %. On all 60 held-out windows (--episodes 60): OR 47.1 ± 4.6 → 40.6 ± 3.2 %
   (42.1 → 37.1, 51.3 → 43.3, 47.9 → 41.3), CR 18.8 ± 1.5 → 19.2 ± 2.2 % (17.1 → 16.7, 20.0 → 20.8, 19.2 →
   20.0): the collision figure moves within the spread between seeds and episodes; off-road falls.
+- The same on the faster update (each scene encoded once per mini-batch, oneDNN kernels: 17-29 s an
+  iteration instead of 75-105 s; plans differ in the last bits, so runs diverge from the above after the
+  first update), all 60 held-out windows, seeds 0-2: reward slopes +0.001, +0.009, +0.011; OR 47.2 ± 4.7 →
+  42.4 ± 4.6 % (42.1 → 37.1, 51.3 → 44.6, 48.3 → 45.4), CR 18.8 ± 1.5 → 19.0 ± 2.7 % (17.1 → 16.3, 20.0 →
+  21.7, 19.2 → 19.2), AS 8.5 → 8.8 m/s; 60 training windows CR 13.5 ± 2.0 → 12.5 ± 2.6 %, OR 44.7 → 41.7 %.
+  Resumed to 45 iterations: CR 20.8 ± 2.2 % (18.3, 21.7, 22.5), OR 43.9 ± 4.6 %, AS 9.1 m/s, reward slopes
+  −0.002, +0.002, +0.004: more iterations make the planner faster, not safer.
 """
 
 from __future__ import annotations
