@@ -100,10 +100,6 @@ class MLP(nn.Sequential):
         return super().forward(x)
 
 
-def mlp(d_in: int, d_hidden: int, d_out: int) -> MLP:
-    return MLP(d_in, d_hidden, d_out)
-
-
 def modulate(x: torch.Tensor, shift: torch.Tensor, scale_plus_one: torch.Tensor) -> torch.Tensor:
     """x * (1 + scale) + shift in one kernel; the tables of `Denoiser.step_modulations` hold 1 + scale."""
     return torch.addcmul(shift, x, scale_plus_one)
@@ -272,7 +268,7 @@ class EncoderLayer(nn.Module):
         super().__init__()
         self.norm1, self.norm2 = nn.LayerNorm(dim), nn.LayerNorm(dim)
         self.attn = RelativeAttention(dim, heads)
-        self.mlp = mlp(dim, 4 * dim, dim)
+        self.mlp = MLP(dim, 4 * dim, dim)
 
     def forward(self, x: torch.Tensor, index: torch.Tensor, rel: torch.Tensor,
                 mask: torch.Tensor | None) -> torch.Tensor:
@@ -287,15 +283,15 @@ class SceneEncoder(nn.Module):
         super().__init__()
         d = cfg.dim
         self.knn = cfg.encoder_knn
-        self.agent_in = mlp(3, d, d)  # speed, length, width
+        self.agent_in = MLP(3, d, d)  # speed, length, width
         self.agent_type = nn.Embedding(len(AGENT_TYPES), d)
         self.controlled = nn.Embedding(2, d)
-        self.point_in = mlp(4, d, d)  # point (x, y) and direction of its segment, in the polyline frame
-        self.polyline_out = mlp(d, d, d)
+        self.point_in = MLP(4, d, d)  # point (x, y) and direction of its segment, in the polyline frame
+        self.polyline_out = MLP(d, d, d)
         self.map_type = nn.Embedding(len(MAP_TYPES), d)
         self.light_state = nn.Embedding(len(TL_STATES), d)
         self.kind = nn.Embedding(3, d)  # agent / polyline / light
-        self.rel = mlp(5, d, d)
+        self.rel = MLP(5, d, d)
         self.layers = nn.ModuleList(EncoderLayer(d, cfg.heads) for _ in range(cfg.encoder_layers))
         self.norm = nn.LayerNorm(d)
 
@@ -334,8 +330,8 @@ class RoadMixer(nn.Module):
         super().__init__()
         self.tokens = tokens
         self.norm1, self.norm2 = nn.LayerNorm(dim), nn.LayerNorm(dim)
-        self.token_mix = mlp(tokens, token_hidden, tokens)
-        self.channel_mix = mlp(dim, channel_hidden, dim)
+        self.token_mix = MLP(tokens, token_hidden, tokens)
+        self.channel_mix = MLP(dim, channel_hidden, dim)
 
     def forward(self, x: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
         """x (B, A, K, D) with mask (B, A, K), K <= tokens -> (B, A, D)."""
@@ -358,7 +354,7 @@ class DenoiserBlock(nn.Module):
         self.norm1 = nn.LayerNorm(dim, elementwise_affine=not adaln)
         self.norm2 = nn.LayerNorm(dim, elementwise_affine=not adaln)
         self.attn = RelativeAttention(dim, heads)
-        self.mlp = mlp(dim, 4 * dim, dim)
+        self.mlp = MLP(dim, 4 * dim, dim)
         self.modulation = nn.Sequential(nn.SiLU(), Linear(dim, 6 * dim)) if adaln else None
 
     def forward(self, x: torch.Tensor, mod: torch.Tensor | None, mask: torch.Tensor | None,
@@ -427,11 +423,11 @@ class Denoiser(nn.Module):
         super().__init__()
         d = cfg.dim
         self.cfg = cfg
-        self.step_mlp = mlp(d, d, d)
-        self.traj_in = mlp(cfg.plan_steps * 7, d, d)
+        self.step_mlp = MLP(d, d, d)
+        self.traj_in = MLP(cfg.plan_steps * 7, d, d)
         self.agent_in = Linear(d, d)
-        self.rel_agent = mlp(5, d, d)
-        self.rel_scene = mlp(5, d, d)
+        self.rel_agent = MLP(5, d, d)
+        self.rel_scene = MLP(5, d, d)
         self.mixer = RoadMixer(cfg.mixer_tokens, d, cfg.mixer_token_hidden, cfg.mixer_channel_hidden)
         self.blocks = nn.ModuleList(DenoiserBlock(d, cfg.heads, cfg.adaln) for _ in range(2 * cfg.denoiser_rounds))
         self.final_norm = nn.LayerNorm(d, elementwise_affine=not cfg.adaln)
@@ -472,8 +468,8 @@ class Denoiser(nn.Module):
         (`modulate`)."""
         cond = self.step_mlp(step_embedding(steps, self.cfg.dim)).unsqueeze(-2) + road  # (B, U or G, A, D)
         block_ones = scale_ones(cond, 6, (1, 4))  # shift1, scale1, gate1, shift2, scale2, gate2
-        tables = [block.modulation(cond) + block_ones for block in self.blocks]  # (B, U, A, 6D) each
-        return tables + [self.final_modulation(cond) + scale_ones(cond, 2, (1,))]  # shift, scale: (B, U, A, 2D)
+        tables = [block.modulation(cond) + block_ones for block in self.blocks]  # (B, U or G, A, 6D) each
+        return tables + [self.final_modulation(cond) + scale_ones(cond, 2, (1,))]  # shift, scale: (..., 2D)
 
     def forward(self, enc: SceneEncoding, noisy: torch.Tensor, step: torch.Tensor,
                 normalizer: ControlNormalizer) -> torch.Tensor:
@@ -485,12 +481,10 @@ class Denoiser(nn.Module):
         # The modulation depends on (step, agent) only: computed per distinct step where there are fewer of
         # those than candidates (planning: all K tables made once per plan; a whole chain's likelihood), per
         # candidate otherwise (training and likelihood mini-batches: one step each, U of them in the batch).
-        if self.cfg.adaln and enc.modulation is not None:
-            mods = [per_candidate(m[:, steps - 1], None if len(steps) == 1 else which)
-                    for m in enc.modulation]  # (B, G or 1, A, E) per layer
-        elif self.cfg.adaln and len(steps) < step.shape[1]:
-            mods = [per_candidate(t, None if len(steps) == 1 else which)
-                    for t in self.step_modulations(enc.road, steps)]  # (B, G or 1, A, E) per layer
+        if self.cfg.adaln and (enc.modulation is not None or len(steps) < step.shape[1]):
+            tables = ([m[:, steps - 1] for m in enc.modulation] if enc.modulation is not None
+                      else self.step_modulations(enc.road, steps))  # (B, U, A, E) per layer
+            mods = [per_candidate(t, None if len(steps) == 1 else which) for t in tables]  # (B, G or 1, A, E)
         elif self.cfg.adaln:
             mods = self.step_modulations(enc.road, step)  # (B, G, A, E) per layer
         else:  # ablation: the step enters the tokens; the road only through cross-attention

@@ -161,11 +161,18 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
     log = []
     for start in range(0, len(pairs), batch_size):
         batch, adv = pairs[start:start + batch_size], advantages[start:start + batch_size]  # (P, 3), (P,)
+        if credit == "agent":
+            taking = adv != 0  # (P, A): the kept CAV rows (a kept row's advantage is 0 only by chance)
+            if not bool(taking.any()):
+                continue
         mine = [groups[i] for i in batch[:, 0].tolist()]
         cand, pos = batch[:, 1].tolist(), batch[:, 2:3]  # pair p: candidate cand[p]'s transition pos[p]
         scenes, row = torch.unique(batch[:, 0], return_inverse=True)  # the batch's scenes (U,), each pair's (P,)
         context = SceneContext.cat([groups[i].context for i in scenes.tolist()])  # U scenes: one batched encode
-        encoding = policy.model.encode(context.trimmed()).select(row)  # one row per pair, shared per scene
+        trimmed = context.trimmed()
+        encoding = policy.model.encode(trimmed).select(row)  # one row per pair, shared per scene
+        with torch.no_grad():
+            reference_encoding = reference.model.encode(trimmed).select(row)
         chain = torch.cat([g.chain[:, c] for g, c in zip(mine, cand, strict=True)])[:, None]  # (P, 1, K+1, A, T_p, 2)
         agents = torch.cat([g.agents for g in mine])  # (P, A)
         first = torch.zeros_like(pos)  # (P, 1): the one candidate of each row
@@ -174,20 +181,15 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
             scale = torch.tensor([likelihood_scale(g.agents[0], dims, likelihood) for g in mine])  # (P,)
             logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, encoding)[:, 0]  # (P,)
             with torch.no_grad():
-                reference_encoding = reference.model.encode(context.trimmed()).select(row)
                 logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents,
                                                                  reference_encoding)[:, 0]  # (P,)
             logp_old = scale * torch.stack([(g.log_probs[0, c, int(k)] * g.agents[0]).sum()
                                             for g, c, k in zip(mine, cand, pos[:, 0], strict=True)])  # (P,)
         else:  # one sample per kept CAV row of each pair
-            taking = adv != 0  # (P, A): the kept CAV rows (a kept row's advantage is 0 only by chance)
-            if not bool(taking.any()):
-                continue
             scale = likelihood_scale(torch.ones(1, dtype=torch.bool), dims, likelihood)  # one CAV's controls
             logp = scale * policy.transition_log_prob(context, chain, first, pos, agents, encoding,
                                                       per_agent=True)[:, 0]  # (P, A)
             with torch.no_grad():
-                reference_encoding = reference.model.encode(context.trimmed()).select(row)
                 logp_ref = scale * reference.transition_log_prob(context, chain, first, pos, agents,
                                                                  reference_encoding, per_agent=True)[:, 0]  # (P, A)
             logp_old = scale * torch.stack([g.log_probs[0, c, int(k)]
