@@ -175,14 +175,14 @@ def test_agent_credit_gates_each_cav_row_on_its_own_rewards() -> None:
 
 
 def test_agent_rewards_go_to_each_cavs_scene_row() -> None:
-    from scorp_sumo.metrics import Reward
-    from scorp_sumo.posttrain.rollout import agent_rewards
+    from scorp_sumo.posttrain.rollout import scene_rows
 
     own = np.array([[6.4, 3.6], [1.0, 2.0]])  # (G = 2, A_cav = 2)
-    reward = Reward(own.mean(1), {}, np.ones((2, 2), bool), own)
     # Scene rows are snapshot agents [5, 1, 0, 7]: CAV 1 in row 1, CAV 0 in row 2 (2 CAVs).
-    out = agent_rewards(reward, np.array([5, 1, 0, 7]), 2, 4)
+    out = scene_rows(own, np.array([5, 1, 0, 7]), 2, 4)
     np.testing.assert_allclose(out, [[0.0, 3.6, 6.4, 0.0], [0.0, 2.0, 1.0, 0.0]])
+    flags = scene_rows(own > 3, np.array([5, 1, 0, 7]), 2, 4)
+    assert flags.dtype == bool and flags.tolist() == [[False, True, True, False], [False, False, False, False]]
 
 
 def test_likelihood_scale_is_per_cav_control_dimension() -> None:

@@ -5,7 +5,9 @@ from __future__ import annotations
 import csv
 import math
 from pathlib import Path
+from types import SimpleNamespace
 
+import numpy as np
 import pytest
 import torch
 
@@ -92,6 +94,56 @@ def test_awr_with_equal_rewards_equals_sft_on_those_samples(rollouts: Path) -> N
     assert float(awr.detach()) == pytest.approx(float(sft.detach()), rel=1e-6) and float(sft.detach()) > 0
     for a, b in zip(awr_grads, (p.grad for p in planner.parameters()), strict=True):
         torch.testing.assert_close(a, b, rtol=1e-5, atol=1e-7)
+
+
+def test_distillation_imitates_each_groups_executed_plan_on_the_cav_rows(rollouts: Path) -> None:
+    from scorp_sumo.posttrain.offline import executed_targets, load_rollouts, planned_targets, sft_epoch
+    from scorp_sumo.scene import SceneContext
+    from scorp_sumo.train.pretrain import pretrain_loss
+
+    planner = Planner.from_checkpoint(SHIPPED)
+    samples = load_rollouts(rollouts, planner)
+    demos = executed_targets(planner, samples, rows="all")
+    assert len(demos) == len(samples) > 1
+    for sample, demo in zip(samples, demos, strict=True):
+        every = planned_targets(planner, sample)  # (G, ...): each candidate's plan
+        assert torch.equal(demo.target_pose[0], every.target_pose[sample.best])
+        others = [c for c in range(every.target_pose.shape[0]) if c != sample.best]
+        assert all(not torch.equal(demo.target_pose[0], every.target_pose[c]) for c in others)
+        cav = sample.agents[0] & sample.context.agent_valid[0]  # (A,)
+        assert torch.equal(demo.target_valid[0].any(-1), cav) and cav.any()
+    batch = SceneContext.cat(demos)
+
+    def loss() -> float:  # the same diffusion steps and noise each time
+        with torch.no_grad():
+            return float(pretrain_loss(planner.model, planner.model, planner.diffusion, batch,
+                                       torch.Generator().manual_seed(5)))
+
+    # "averted": only the CAV rows the executed plan keeps clear of a collision another candidate has.
+    sample = samples[0]
+    cav = (sample.agents[0] & sample.context.agent_valid[0]).nonzero().flatten().tolist()
+    assert len(cav) >= 3
+    g = sample.chain.shape[1]
+    other = (sample.best + 1) % g
+    collided = np.zeros((g, sample.agents.shape[1]), bool)
+    collided[other, cav[0]] = True  # averted
+    collided[[sample.best, other], cav[1]] = True  # the executed plan collides too
+    group = SimpleNamespace(context=sample.context, chain=sample.chain, agents=sample.agents, best=sample.best,
+                            agent_collided=collided)
+    (demo,) = executed_targets(planner, [group])
+    assert demo.target_valid[0].any(-1).nonzero().flatten().tolist() == [cav[0]]
+    calm = SimpleNamespace(**{**vars(group), "agent_collided": np.zeros_like(collided)})
+    assert executed_targets(planner, [calm]) == []  # no candidate collides: nothing to imitate
+    with pytest.raises(ValueError, match="rows must be one of"):
+        executed_targets(planner, [group], rows="some")
+
+    before = loss()
+    optimizer = torch.optim.AdamW(planner.model.parameters(), lr=1e-3, weight_decay=0.0)
+    generator = torch.Generator().manual_seed(0)
+    for _ in range(8):
+        stats = sft_epoch(planner, demos, optimizer, generator, batch_size=4)
+    assert all(math.isfinite(s["loss"]) for s in stats)
+    assert loss() < 0.7 * before, (before, loss())
 
 
 def test_rollout_dataset_refuses_other_files_and_architectures(rollouts: Path, tmp_path: Path) -> None:

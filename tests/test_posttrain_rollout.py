@@ -4,6 +4,7 @@ behaviour log-likelihoods that the update's importance ratios start from."""
 from __future__ import annotations
 
 import csv
+import math
 from pathlib import Path
 
 import numpy as np
@@ -138,7 +139,8 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     from scorp_sumo.cli import main
 
     common = ["train", "--data", str(bundle), "--iterations", "2", "--episodes", "1", "--episode-seconds", "2",
-              "--candidates", "3", "--horizon-steps", "20", "--batch-size", "16", "--lr", "1e-4", "--gate", "none"]
+              "--candidates", "3", "--horizon-steps", "20", "--batch-size", "16", "--lr", "1e-4", "--gate", "none",
+              "--distill-epochs", "1", "--distill-batch-size", "2", "--distill-rows", "all"]
     assert main([*common, "--out", str(tmp_path / "straight")]) == 0
     assert main([*common, "--out", str(tmp_path / "cut"), "--iterations", "1"]) == 0
     assert main([*common, "--out", str(tmp_path / "cut"), "--resume"]) == 0
@@ -151,6 +153,7 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     logs = [list(csv.DictReader((tmp_path / run / "log.csv").open())) for run in ("straight", "cut")]
     assert list(logs[0][0])[:4] == ["iteration", "env_steps", "reward_mean", "reward_std"]
     assert len(logs[0]) == len(logs[1]) == 2
+    assert all(math.isfinite(float(row["distill_loss"])) for row in logs[0])
     untimed = [[{k: v for k, v in row.items() if not k.startswith("seconds")} for row in log] for log in logs]
     assert untimed[0] == untimed[1]  # the same log but for the timings
     with pytest.raises(SystemExit, match="STD1 <= STD2"):  # a one-line error before anything runs

@@ -123,7 +123,7 @@ def dpo_epoch(policy: Planner, reference: Planner, samples: Sequence[Sample], op
     return log
 
 
-def planned_targets(planner: Planner, sample: Sample) -> SceneContext:
+def planned_targets(planner: Planner, sample: Sample | Group) -> SceneContext:
     """The group's scene once per candidate (G rows) with that candidate's plan as the target: the states the
     dynamics roll out from its clean controls u^0, valid on the CAV rows only (the policy's actions)."""
     g = sample.chain.shape[1]
@@ -157,6 +157,28 @@ def awr_epoch(policy: Planner, samples: Sequence[Sample], optimizer: torch.optim
     return log
 
 
+DISTILL_ROWS = ("averted", "all")
+
+
+def executed_targets(planner: Planner, groups: Sequence[Group], rows: str = "averted") -> list[SceneContext]:
+    """The groups' scenes (1, ...) with the executed candidate's plan, the best of G by R_ENV, as the target
+    (`planned_targets`) on ``rows``: ``"all"`` its CAV rows; ``"averted"`` the CAV rows it keeps clear of the
+    collision that another candidate's row has within the reward horizon (`Group.agent_collided`). Groups with
+    no such row give no scene."""
+    if rows not in DISTILL_ROWS:
+        raise ValueError(f"executed_targets: rows must be one of {DISTILL_ROWS}, got {rows!r}")
+    out = []
+    for g in groups:
+        demo = planned_targets(planner, g).index(slice(g.best, g.best + 1))
+        if rows == "averted":
+            collided = torch.as_tensor(g.agent_collided)  # (G, A)
+            averted = ~collided[g.best] & collided.any(0)  # (A,)
+            demo = dataclasses.replace(demo, target_valid=demo.target_valid & averted[None, :, None])
+        if bool(demo.target_valid.any()):
+            out.append(demo)
+    return out
+
+
 def sft_epoch(policy: Planner, scenes: Sequence[SceneContext], optimizer: torch.optim.Optimizer,
               generator: torch.Generator, batch_size: int = 16, grad_clip: float = 1.0) -> list[dict[str, Any]]:
     """One pass over demonstration scenes (each (1, ...) with targets) in mini-batches: the pre-training loss."""
@@ -170,5 +192,5 @@ def sft_epoch(policy: Planner, scenes: Sequence[SceneContext], optimizer: torch.
     return log
 
 
-__all__ = ["ROLLOUTS_FORMAT", "Sample", "awr_epoch", "dpo_epoch", "load_rollouts", "pair_log_probs",
-           "planned_targets", "preference_pairs", "save_rollouts", "sft_epoch"]
+__all__ = ["DISTILL_ROWS", "ROLLOUTS_FORMAT", "Sample", "awr_epoch", "dpo_epoch", "executed_targets", "load_rollouts",
+           "pair_log_probs", "planned_targets", "preference_pairs", "save_rollouts", "sft_epoch"]

@@ -46,6 +46,7 @@ class Group:
     seconds: dict[str, float] = dataclasses.field(default_factory=dict)  # sample, branch, reward, execute
     terms: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)  # term -> (G,) per agent-step, unweighted
     agent_rewards: np.ndarray | None = None  # (G, A) each CAV row's own R_ENV (0 in other rows)
+    agent_collided: np.ndarray | None = None  # (G, A) bool: the CAV row overlaps something within the horizon
 
 
 def step_rates(reward: Reward, horizon: int) -> dict[str, np.ndarray]:
@@ -55,12 +56,12 @@ def step_rates(reward: Reward, horizon: int) -> dict[str, np.ndarray]:
     return {k: (v * reward.agent_valid).sum(-1) / count / horizon for k, v in reward.terms.items()}
 
 
-def agent_rewards(reward: Reward, chosen: np.ndarray, num_cavs: int, rows: int) -> np.ndarray:
-    """Each CAV's own R_ENV (G, ``rows``) in its scene row (row a is snapshot agent chosen[a]; CAVs are the
-    first ``num_cavs``); 0 in the other rows."""
-    out = np.zeros((reward.per_agent.shape[0], rows))
+def scene_rows(per_cav: np.ndarray, chosen: np.ndarray, num_cavs: int, rows: int) -> np.ndarray:
+    """A per-CAV figure (G, A_cav), e.g. `Reward.per_agent`, in each CAV's scene row: (G, ``rows``) (row a is
+    snapshot agent chosen[a]; CAVs are the first ``num_cavs``); 0 (False) in the other rows."""
+    out = np.zeros((per_cav.shape[0], rows), per_cav.dtype)
     cav_rows = np.flatnonzero(chosen[:rows] < num_cavs)
-    out[:, cav_rows] = reward.per_agent[:, chosen[cav_rows]]
+    out[:, cav_rows] = per_cav[:, chosen[cav_rows]]
     return out
 
 
@@ -124,9 +125,10 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     result = env.follow(plans[best, :, : cfg.exec_steps])
     lap("execute")
     agents = ctx.agent_valid & ctx.agent_controlled  # (1, A)
-    own = agent_rewards(scored, chosen, n, agents.shape[1])  # (G, A)
+    own = scene_rows(scored.per_agent, chosen, n, agents.shape[1])  # (G, A)
+    collided = scene_rows(scored.terms["collision"] < 0, chosen, n, agents.shape[1])  # (G, A)
     return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, seconds,
-                 step_rates(scored, plans.shape[2]), own), result
+                 step_rates(scored, plans.shape[2]), own, collided), result
 
 
-__all__ = ["REWARD_MODES", "Group", "agent_rewards", "fast_rewards", "rollout_step", "step_rates"]
+__all__ = ["REWARD_MODES", "Group", "fast_rewards", "rollout_step", "scene_rows", "step_rates"]

@@ -4,6 +4,7 @@
         rollouts: the iteration's episodes (scenarios cycled) over the worker pool, each with θ_old's weights;
                   every T_a steps rollout_step: G candidates scored (SUMO branches or fast), the best executed
         update_epoch over the iteration's groups (mini-batches of sampled (candidate, step) pairs)
+        --distill-epochs (0 by default): epochs of the pre-training loss on the executed candidates' plans
         log.csv row (and TensorBoard when installed), collapse alarm, atomic checkpoint RUN/last.pt
 
 libsumo holds one simulation per process: `--workers N` runs episodes in N processes (`--ray`: Ray actors,
@@ -37,6 +38,7 @@ from scorp_sumo.evaluate.scenarios import resolve_scenarios
 from scorp_sumo.metrics.reward import RewardConfig
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, SCALES, gate_branch
+from scorp_sumo.posttrain.offline import DISTILL_ROWS, executed_targets, sft_epoch
 from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
 from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, update_epoch
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
@@ -49,7 +51,8 @@ METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
 _REWARD_FIELDS = {f.name: f for f in dataclasses.fields(RewardConfig)}
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
-           "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss", "alarm",
+           "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss",
+           "distill_loss", "distill_samples", "alarm",
            "failed_episodes", "agreement",
            *(f"seconds_{t}" for t in TIMES), "seconds_update", "seconds")
 
@@ -104,6 +107,14 @@ class PostTrainConfig:
     credit: str = field(default="scene", metadata={
         "help": "scene: every CAV's transition weighed by the group advantage of the scene's R_ENV (the paper's); "
                 "agent: each CAV's own transition by the advantage of its own R_ENV, gated per CAV"})
+    distill_epochs: int = field(default=0, metadata={
+        "help": "vggrpo: after each update epoch, this many epochs of the pre-training loss on the iteration's "
+                "executed candidates (each outer step's best of G by R_ENV) as demonstrations, on --distill-rows: "
+                "best-of-G distillation beside the policy gradient (0: none, the paper's)"})
+    distill_rows: str = field(default="averted", metadata={
+        "help": "averted: the CAV rows whose executed plan keeps clear of a collision another candidate has; all: "
+                "every CAV row (measured: the planner races to the progress reward's s_max)"})
+    distill_batch_size: int = field(default=16, metadata={"help": "scenes per mini-batch of --distill-epochs"})
     sample_sigma_min: float = field(default=0.2, metadata={"help": "lower clamp of the sampling std"})
     compile: bool = field(default=False, metadata={
         "help": "vggrpo: sample the rollouts through torch.compile (Planner.compile_sampling; the update stays "
@@ -139,13 +150,14 @@ class PostTrainConfig:
         if self.method not in METHODS:
             raise ValueError(f"PostTrainConfig.method must be one of {METHODS}, got {self.method!r}")
         for name in ("iterations", "episodes", "candidates", "horizon_steps", "batch_size", "workers",
-                     "alarm_window", "collect_episodes", "dpo_transitions", "demo_windows"):
+                     "alarm_window", "collect_episodes", "dpo_transitions", "demo_windows", "distill_batch_size"):
             if getattr(self, name) < 1:
                 raise ValueError(f"PostTrainConfig.{name} must be >= 1, got {getattr(self, name)}")
         if not self.kl_max > 0:
             raise ValueError(f"PostTrainConfig.kl_max must be > 0, got {self.kl_max}")
-        if self.pairs_per_group < 0:
-            raise ValueError(f"PostTrainConfig.pairs_per_group must be >= 0, got {self.pairs_per_group}")
+        for name in ("pairs_per_group", "distill_epochs"):
+            if getattr(self, name) < 0:
+                raise ValueError(f"PostTrainConfig.{name} must be >= 0, got {getattr(self, name)}")
         if self.candidates < 2:
             raise ValueError("PostTrainConfig.candidates must be >= 2 (a group needs a spread)")
         if self.reward not in REWARD_MODES:
@@ -154,6 +166,8 @@ class PostTrainConfig:
             raise ValueError(f"PostTrainConfig.credit must be one of {CREDITS}, got {self.credit!r}")
         if self.advantage_scale not in SCALES:
             raise ValueError(f"PostTrainConfig.advantage_scale must be one of {SCALES}, got {self.advantage_scale!r}")
+        if self.distill_rows not in DISTILL_ROWS:
+            raise ValueError(f"PostTrainConfig.distill_rows must be one of {DISTILL_ROWS}, got {self.distill_rows!r}")
         if self.likelihood not in LIKELIHOODS:
             raise ValueError(f"PostTrainConfig.likelihood must be one of {LIKELIHOODS}, got {self.likelihood!r}")
         if self.dpo_beta <= 0 or self.awr_temperature <= 0 or self.awr_max_weight <= 0 or self.demo_steps_every < 0:
@@ -355,6 +369,9 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             stats = update_epoch(planner, reference, groups, optimizer, generator, config.batch_size, config.beta,
                                  clip, gate, config.grad_clip, config.likelihood, config.pairs_per_group,
                                  config.kl_max, config.credit, config.advantage_scale)
+            demonstrations = executed_targets(planner, groups, config.distill_rows) if config.distill_epochs else []
+            distilled = [step for _ in range(config.distill_epochs) for step in sft_epoch(
+                planner, demonstrations, optimizer, generator, config.distill_batch_size, config.grad_clip)]
             trim_heap()  # the next rollouts fork SUMO branches from this process
             update_seconds = time.perf_counter() - updating
             rewards = np.concatenate([g.rewards for g in groups])
@@ -370,6 +387,8 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
                    "kl": _mean(stats, "kl"),
                    "grad_norm": max((s["grad_norm"] for s in stats), default=math.nan),
                    "clip_fraction": _mean(stats, "clip_fraction"), "policy_loss": _mean(stats, "loss"),
+                   "distill_loss": _mean(distilled, "loss"),
+                   "distill_samples": sum(int(d.target_valid.any(-1).sum()) for d in demonstrations),
                    "failed_episodes": len(results) - len(rollouts),
                    "agreement": float(np.mean(checked)) if checked else math.nan,
                    **{f"seconds_{t}": round(sum(g.seconds[t] for g in groups), 3) for t in TIMES},

@@ -66,6 +66,13 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   21.7, 19.2 → 19.2), AS 8.5 → 8.8 m/s; 60 training windows CR 13.5 ± 2.0 → 12.5 ± 2.6 %, OR 44.7 → 41.7 %.
   Resumed to 45 iterations: CR 20.8 ± 2.2 % (18.3, 21.7, 22.5), OR 43.9 ± 4.6 %, AS 9.1 m/s, reward slopes
   −0.002, +0.002, +0.004: more iterations make the planner faster, not safer.
+- Best-of-G distillation beside the policy gradient (`--distill-epochs 4`, run.py; the same experiment and
+  episodes, all 60 held-out windows). On every CAV row of the executed candidates (`--distill-rows all`,
+  seed 0): CR 17.1 → 40.4 %, OR 42.1 → 70.0 %, AS 8.4 → 15.8 m/s, the progress reward's s_max: imitating
+  the best of G compounds its bias to speed each iteration. Only on the rows the executed plan keeps clear of
+  a collision another candidate has (`averted`, 13-41 rows an iteration), seeds 0-2: CR 18.8 ± 1.5 → 22.9 ±
+  6.5 % (30.4, 19.2, 19.2), OR 47.2 → 55.6 ± 7.3 %, AS 8.5 → 11.2 m/s; 60 training windows CR 13.5 → 16.4 %.
+  Worse in both, and faster: the averted-collision plans are not the slower ones.
 """
 
 from __future__ import annotations
