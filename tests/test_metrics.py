@@ -367,6 +367,48 @@ def test_collision_persists_from_first_contact_to_the_end_of_the_horizon():
     np.testing.assert_allclose(ends.terms["efficiency"][1], steps.terms["efficiency"][1])
 
 
+def test_headway_flags_who_would_reach_another_within_the_time_and_no_one_else():
+    from scorp_sumo.metrics.reward import within_headway
+
+    me = np.array([[[0.0, 0.0, 0.0, 4.5, 2.0]]])  # (A=1, T=1, 5) heading east; its front at x = 2.25
+    ahead, behind = [12.0, 0.0, 0.0, 4.5, 2.0], [-12.0, 0.0, 0.0, 4.5, 2.0]  # gaps of 7.5 m
+    others = np.array([[ahead], [behind]])  # (B=2, T=1, 5)
+    ok, both = np.ones((1, 1), bool), np.ones((2, 1), bool)
+
+    def flag(speed: float, seconds: float, valid: np.ndarray = both) -> bool:
+        return bool(within_headway(me, np.array([[speed]]), ok, others, valid, seconds)[0, 0])
+
+    assert flag(10.0, 1.0)  # reaches 10 m ahead within 1 s
+    assert not flag(10.0, 0.5) and not flag(0.0, 1.0)  # 5 m; standing
+    assert not flag(10.0, 1.0, np.array([[False], [True]]))  # only the one behind is there
+    rotated = me.copy()
+    rotated[..., 2] = math.pi  # heading west: the one behind is now ahead
+    assert within_headway(rotated, np.array([[10.0]]), ok, others, np.array([[False], [True]]), 1.0)[0, 0]
+    pair = np.concatenate([me, np.array([[ahead]])])  # (A=2, T=1, 5): a controlled agent ahead, none else
+    flags = within_headway(pair, np.array([[10.0], [10.0]]), np.ones((2, 1), bool), others[:0], both[:0], 1.0)
+    assert flags[:, 0].tolist() == [True, False]  # not its own box; the leader has no one ahead
+
+
+def test_headway_penalty_counts_the_steps_before_contact():
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs()
+    bg[0, 0] = 15.05  # agent 0 (10 m/s) closes 0.5 m per step on the car ahead: contact at steps 23..38
+    states[1, 0, :, 0] = np.minimum(states[1, 0, :, 0], 8.0)  # candidate 1: agent 0 stops 3 m short of it
+    states[1, 0, 9:, 3] = 0.0
+    cfg = RewardConfig(s_max=1.0, w_headway=2.0, headway_s=0.77)  # reach 7.7 m at 10 m/s
+    r = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, cfg)
+    # The gap is 11.05 - 0.5 h m at step h: under 7.7 m from h = 7; the contact steps are collisions only.
+    np.testing.assert_allclose(r.terms["headway"][[0, 2], 0], -16.0)  # steps 7..22
+    np.testing.assert_allclose(r.terms["headway"][1, 0], -2.0)  # steps 7 and 8, then it stands
+    assert (r.terms["headway"][:, 1] == 0).all()  # agent 1 has its lane to itself
+    expected = (8 * r.terms["collision"] + r.terms["offroad"] + 4 * r.terms["efficiency"]
+                + 2 * r.terms["headway"]) / 40
+    np.testing.assert_allclose(r.per_agent, expected)
+    paper = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
+                                 RewardConfig(s_max=1.0, headway_s=0.77))
+    np.testing.assert_array_equal(paper.terms["headway"], r.terms["headway"])  # logged at weight 0 ...
+    np.testing.assert_allclose(paper.per_agent, expected - 2 * r.terms["headway"] / 40)  # ... and not counted
+
+
 def test_fast_mode_equals_branch_states_when_background_is_constant_velocity():
     states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs(g=4)
     states[2, 0, :, 0] *= 1.3
@@ -386,6 +428,8 @@ def test_configs_refuse_bad_values():
         RewardConfig(w_collision=-1)
     with pytest.raises(ValueError, match="s_max"):
         RewardConfig(s_max=0)
+    with pytest.raises(ValueError, match="headway_s"):
+        RewardConfig(headway_s=-1)
     with pytest.raises(ValueError, match="horizon"):
         RewardConfig(horizon=0)
     with pytest.raises(ValueError, match="max_accel"):

@@ -1,6 +1,7 @@
 """The dense planning reward R_ENV of G candidate joint plans, from the states a co-simulation branch returns.
 
-    R_ENV(g) = mean over controlled agents a of (1/H) sum_{h=1..H} [w_c R_coll + w_o R_offroad + w_e R_eff + w_k R_kin]
+    R_ENV(g) = mean over controlled agents a of
+               (1/H) sum_{h=1..H} [w_c R_coll + w_o R_offroad + w_e R_eff + w_k R_kin + w_h R_head]
 
 a per-step reward (the mean over the horizon, not the sum), so its scale does not depend on H and the
 variance gate's thresholds (std1/std2 = 0.03/0.06) are in units of one step's reward.
@@ -10,7 +11,10 @@ pedestrians, cyclists) at step h (``collision_persists``: at its first such step
 after it); R_offroad(h) = -1 where a corner is off the road; R_eff(h) = max((s_h - s_{h-1}) / s_max, 0)
 with s the arc length along the agent's route, 0 at a step with a collision or off the road
 (``safe_progress``: cutting across the kerb or through a car earns no progress); R_kin(h) = -1 where
-the step h-1 → h is kinematically infeasible (weight 0 by default: logged only). See docs/metrics.md.
+the step h-1 → h is kinematically infeasible (weight 0 by default: logged only); R_head(h) = -1 where
+R_coll(h) is 0 and the agent's box, stretched forward by ``headway_s`` seconds at its speed, overlaps
+another valid agent: it would reach it within that time (weight 0 by default: the paper's R_ENV has no
+such term, it is logged only). See docs/metrics.md.
 
 Trajectories have T = H + 1 states: index 0 is the current state (the same for every candidate),
 1..H the states after each planned step.
@@ -22,10 +26,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from scorp_sumo.metrics.geometry import OffroadMap, overlaps_any
+from scorp_sumo.metrics.geometry import OffroadMap, cross_overlap, overlaps_any
 from scorp_sumo.metrics.motion import KinematicsConfig, Routes, constant_velocity, infeasible_steps, progress_steps
 
-TERMS = ("collision", "offroad", "efficiency", "kinematics")
+TERMS = ("collision", "offroad", "efficiency", "kinematics", "headway")
 
 
 @dataclass(frozen=True)
@@ -37,6 +41,10 @@ class RewardConfig:
     w_efficiency: float = field(default=4.0, metadata={"help": "weight of the route-progress reward (per step)"})
     w_kinematics: float = field(
         default=0.0, metadata={"help": "weight of the infeasible-step penalty (per step, -1; 0: logged only)"})
+    w_headway: float = field(default=0.0, metadata={
+        "help": "weight of the headway penalty (per step, -1 where the agent would reach another within "
+                "--headway-s at its speed; 0: the paper's R_ENV, logged only)"})
+    headway_s: float = field(default=1.0, metadata={"help": "time headway (s) of the headway penalty"})
     horizon: int = field(default=40, metadata={"help": "planned steps H evaluated (4 s at 0.1 s)"})
     s_max: float = field(
         default=1.5, metadata={"help": "metres per step that earn the full progress reward of 1 (15 m/s x 0.1 s)"})
@@ -51,7 +59,7 @@ class RewardConfig:
                 "steps of overlap are penalised"})
 
     def __post_init__(self) -> None:
-        for name in ("w_collision", "w_offroad", "w_efficiency", "w_kinematics"):
+        for name in ("w_collision", "w_offroad", "w_efficiency", "w_kinematics", "w_headway", "headway_s"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"RewardConfig.{name} must be >= 0, got {getattr(self, name)}")
         if not (isinstance(self.horizon, int) and self.horizon >= 1):
@@ -69,6 +77,27 @@ class Reward:
     terms: dict[str, np.ndarray]  # term → (G, A) unweighted per-agent sums over the horizon (penalties <= 0)
     agent_valid: np.ndarray  # (G, A) bool: agents in the average (valid at some step 1..H)
     per_agent: np.ndarray  # (G, A) each agent's own R_ENV (per-step mean of its weighted terms)
+
+
+def within_headway(boxes: np.ndarray, speed: np.ndarray, valid: np.ndarray, others: np.ndarray,
+                   others_valid: np.ndarray, seconds: float) -> np.ndarray:
+    """(..., A, T) bool: the agent's box (..., A, T, 5), stretched forward along its heading by ``seconds`` ×
+    its speed (..., A, T), overlaps another agent's box: one of ``boxes`` or of ``others`` (..., B, T, 5)."""
+    reach = np.maximum(speed, 0.0) * seconds  # (..., A, T)
+    heading = boxes[..., 2]
+    ahead = boxes.copy()
+    ahead[..., 0] += 0.5 * reach * np.cos(heading)
+    ahead[..., 1] += 0.5 * reach * np.sin(heading)
+    ahead[..., 3] += reach
+    lead = np.broadcast_shapes(boxes.shape[:-3], others.shape[:-3])
+    everyone = np.concatenate([np.broadcast_to(boxes, (*lead, *boxes.shape[-3:])),
+                               np.broadcast_to(others, (*lead, *others.shape[-3:]))], axis=-3)  # (..., A+B, T, 5)
+    everyone_valid = np.concatenate([np.broadcast_to(valid, (*lead, *valid.shape[-2:])),
+                                     np.broadcast_to(others_valid, (*lead, *others_valid.shape[-2:]))], axis=-2)
+    hit = cross_overlap(ahead, valid, everyone, everyone_valid)  # (..., A, A+B, T)
+    a = boxes.shape[-3]
+    hit[..., np.arange(a), np.arange(a), :] = False  # not its own box
+    return hit.any(axis=-2)
 
 
 def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: np.ndarray, bg_boxes: np.ndarray,
@@ -89,6 +118,8 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     coll = overlaps_any(ctrl_boxes[..., 1:, :], step_valid, bg_boxes[..., 1:, :], bg_valid[..., 1:])  # (G, A, H)
     if config.collision_persists:
         coll = np.logical_or.accumulate(coll, axis=-1) & step_valid
+    head = within_headway(ctrl_boxes[..., 1:, :], ctrl_speed[..., 1:], step_valid, bg_boxes[..., 1:, :],
+                          bg_valid[..., 1:], config.headway_s) & ~coll  # (G, A, H)
     off = (road.boxes_offroad(ctrl_boxes[..., 1:, :], step_valid) if road is not None
            else np.zeros_like(step_valid))
     s = routes.project(ctrl_boxes[..., :2])  # (G, A, T)
@@ -98,7 +129,8 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     states = np.concatenate([ctrl_boxes[..., :3], ctrl_speed[..., None]], axis=-1)  # (G, A, T, 4)
     bad = infeasible_steps(states, ctrl_valid, kin)  # (G, A, H)
     terms = {"collision": -coll.sum(axis=-1, dtype=np.float64), "offroad": -off.sum(axis=-1, dtype=np.float64),
-             "efficiency": eff.sum(axis=-1), "kinematics": -bad.sum(axis=-1, dtype=np.float64)}
+             "efficiency": eff.sum(axis=-1), "kinematics": -bad.sum(axis=-1, dtype=np.float64),
+             "headway": -head.sum(axis=-1, dtype=np.float64)}
     per_agent = sum(config.weight(k) * terms[k] for k in TERMS) / (t - 1)  # (G, A) per step
     agent_valid = step_valid.any(axis=-1)
     count = agent_valid.sum(axis=-1)

@@ -51,9 +51,8 @@ METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
 _REWARD_FIELDS = {f.name: f for f in dataclasses.fields(RewardConfig)}
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
-           "collision_rate", "offroad_rate", "progress", "kl", "grad_norm", "clip_fraction", "policy_loss",
-           "distill_loss", "distill_samples", "alarm",
-           "failed_episodes", "agreement",
+           "collision_rate", "offroad_rate", "headway_rate", "progress", "kl", "grad_norm", "clip_fraction",
+           "policy_loss", "distill_loss", "distill_samples", "alarm", "failed_episodes", "agreement",
            *(f"seconds_{t}" for t in TIMES), "seconds_update", "seconds")
 
 
@@ -82,6 +81,8 @@ class PostTrainConfig:
     w_efficiency: float = field(default=RewardConfig.w_efficiency, metadata=_REWARD_FIELDS["w_efficiency"].metadata)
     collision_persists: bool = field(default=RewardConfig.collision_persists,
                                      metadata=_REWARD_FIELDS["collision_persists"].metadata)
+    w_headway: float = field(default=RewardConfig.w_headway, metadata=_REWARD_FIELDS["w_headway"].metadata)
+    headway_s: float = field(default=RewardConfig.headway_s, metadata=_REWARD_FIELDS["headway_s"].metadata)
     s_max: float = field(default=RewardConfig.s_max, metadata=_REWARD_FIELDS["s_max"].metadata)
     clip_progress: bool = field(default=RewardConfig.clip_progress, metadata=_REWARD_FIELDS["clip_progress"].metadata)
     agreement_every: int = field(default=4, metadata={
@@ -383,6 +384,7 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
                    "gate_dropped": dropped, "gate_raw": raw, "gate_normalised": normalised,
                    "collision_rate": -float(np.concatenate([g.terms["collision"] for g in groups]).mean()),
                    "offroad_rate": -float(np.concatenate([g.terms["offroad"] for g in groups]).mean()),
+                   "headway_rate": -float(np.concatenate([g.terms["headway"] for g in groups]).mean()),
                    "progress": float(np.concatenate([g.terms["efficiency"] for g in groups]).mean()),
                    "kl": _mean(stats, "kl"),
                    "grad_norm": max((s["grad_norm"] for s in stats), default=math.nan),

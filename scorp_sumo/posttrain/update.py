@@ -73,6 +73,12 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   a collision another candidate has (`averted`, 13-41 rows an iteration), seeds 0-2: CR 18.8 ± 1.5 → 22.9 ±
   6.5 % (30.4, 19.2, 19.2), OR 47.2 → 55.6 ± 7.3 %, AS 8.5 → 11.2 m/s; 60 training windows CR 13.5 → 16.4 %.
   Worse in both, and faster: the averted-collision plans are not the slower ones.
+- A headway penalty in R_ENV (`--w-headway`, metrics/reward.py: a step at which the CAV would reach another
+  agent within `--headway-s` at its speed), so that the steps before a contact and the near misses carry a
+  signal; same experiment, seeds 0-2, all 60 held-out windows. --w-headway 4 (1 s): CR 18.8 ± 1.5 → 18.6 ±
+  2.4 % (17.1 → 15.8, 20.0 → 20.4, 19.2 → 19.6: lower for one seed), OR 47.2 → 43.2 ± 2.8 %, AS 8.5 → 8.7
+  m/s; training windows CR 13.5 → 12.4 ± 4.3 %. --w-headway 8 --headway-s 1.5: CR 19.7 ± 2.7 %, OR 41.5 ±
+  4.3 %, AS 8.8 m/s. Off-road falls as before; collisions stay within the spread between seeds.
 """
 
 from __future__ import annotations
