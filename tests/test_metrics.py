@@ -405,8 +405,8 @@ def test_headway_penalty_counts_the_steps_before_contact():
     np.testing.assert_allclose(r.per_agent, expected)
     paper = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
                                  RewardConfig(s_max=1.0, headway_s=0.77))
-    np.testing.assert_array_equal(paper.terms["headway"], r.terms["headway"])  # logged at weight 0 ...
-    np.testing.assert_allclose(paper.per_agent, expected - 2 * r.terms["headway"] / 40)  # ... and not counted
+    assert "headway" not in paper.terms  # weight 0, the paper's R_ENV: not computed
+    np.testing.assert_allclose(paper.per_agent, expected - 2 * r.terms["headway"] / 40)
 
 
 def test_fast_mode_equals_branch_states_when_background_is_constant_velocity():

@@ -13,8 +13,8 @@ with s the arc length along the agent's route, 0 at a step with a collision or o
 (``safe_progress``: cutting across the kerb or through a car earns no progress); R_kin(h) = -1 where
 the step h-1 → h is kinematically infeasible (weight 0 by default: logged only); R_head(h) = -1 where
 R_coll(h) is 0 and the agent's box, stretched forward by ``headway_s`` seconds at its speed, overlaps
-another valid agent: it would reach it within that time (weight 0 by default: the paper's R_ENV has no
-such term, it is logged only). See docs/metrics.md.
+another valid agent: it would reach it within that time (weight 0 by default, the paper's R_ENV: then
+not computed, and absent from ``terms``). See docs/metrics.md.
 
 Trajectories have T = H + 1 states: index 0 is the current state (the same for every candidate),
 1..H the states after each planned step.
@@ -43,7 +43,7 @@ class RewardConfig:
         default=0.0, metadata={"help": "weight of the infeasible-step penalty (per step, -1; 0: logged only)"})
     w_headway: float = field(default=0.0, metadata={
         "help": "weight of the headway penalty (per step, -1 where the agent would reach another within "
-                "--headway-s at its speed; 0: the paper's R_ENV, logged only)"})
+                "--headway-s at its speed; 0: the paper's R_ENV, not computed)"})
     headway_s: float = field(default=1.0, metadata={"help": "time headway (s) of the headway penalty"})
     horizon: int = field(default=40, metadata={"help": "planned steps H evaluated (4 s at 0.1 s)"})
     s_max: float = field(
@@ -74,7 +74,8 @@ class RewardConfig:
 @dataclass(frozen=True)
 class Reward:
     total: np.ndarray  # (G,) R_ENV per candidate (per-step mean over the horizon)
-    terms: dict[str, np.ndarray]  # term → (G, A) unweighted per-agent sums over the horizon (penalties <= 0)
+    terms: dict[str, np.ndarray]  # term → (G, A) unweighted per-agent sums over the horizon (penalties <= 0);
+    # "headway" only where its weight is > 0
     agent_valid: np.ndarray  # (G, A) bool: agents in the average (valid at some step 1..H)
     per_agent: np.ndarray  # (G, A) each agent's own R_ENV (per-step mean of its weighted terms)
 
@@ -118,8 +119,6 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     coll = overlaps_any(ctrl_boxes[..., 1:, :], step_valid, bg_boxes[..., 1:, :], bg_valid[..., 1:])  # (G, A, H)
     if config.collision_persists:
         coll = np.logical_or.accumulate(coll, axis=-1) & step_valid
-    head = within_headway(ctrl_boxes[..., 1:, :], ctrl_speed[..., 1:], step_valid, bg_boxes[..., 1:, :],
-                          bg_valid[..., 1:], config.headway_s) & ~coll  # (G, A, H)
     off = (road.boxes_offroad(ctrl_boxes[..., 1:, :], step_valid) if road is not None
            else np.zeros_like(step_valid))
     s = routes.project(ctrl_boxes[..., :2])  # (G, A, T)
@@ -129,9 +128,12 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
     states = np.concatenate([ctrl_boxes[..., :3], ctrl_speed[..., None]], axis=-1)  # (G, A, T, 4)
     bad = infeasible_steps(states, ctrl_valid, kin)  # (G, A, H)
     terms = {"collision": -coll.sum(axis=-1, dtype=np.float64), "offroad": -off.sum(axis=-1, dtype=np.float64),
-             "efficiency": eff.sum(axis=-1), "kinematics": -bad.sum(axis=-1, dtype=np.float64),
-             "headway": -head.sum(axis=-1, dtype=np.float64)}
-    per_agent = sum(config.weight(k) * terms[k] for k in TERMS) / (t - 1)  # (G, A) per step
+             "efficiency": eff.sum(axis=-1), "kinematics": -bad.sum(axis=-1, dtype=np.float64)}
+    if config.w_headway > 0:  # it costs as much as the rest of R_ENV: only where it counts
+        head = within_headway(ctrl_boxes[..., 1:, :], ctrl_speed[..., 1:], step_valid, bg_boxes[..., 1:, :],
+                              bg_valid[..., 1:], config.headway_s) & ~coll  # (G, A, H)
+        terms["headway"] = -head.sum(axis=-1, dtype=np.float64)
+    per_agent = sum(config.weight(k) * v for k, v in terms.items()) / (t - 1)  # (G, A) per step
     agent_valid = step_valid.any(axis=-1)
     count = agent_valid.sum(axis=-1)
     total = np.where(count > 0, (per_agent * agent_valid).sum(axis=-1) / np.maximum(count, 1), 0.0)

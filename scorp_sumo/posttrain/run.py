@@ -384,7 +384,8 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
                    "gate_dropped": dropped, "gate_raw": raw, "gate_normalised": normalised,
                    "collision_rate": -float(np.concatenate([g.terms["collision"] for g in groups]).mean()),
                    "offroad_rate": -float(np.concatenate([g.terms["offroad"] for g in groups]).mean()),
-                   "headway_rate": -float(np.concatenate([g.terms["headway"] for g in groups]).mean()),
+                   "headway_rate": -float(np.concatenate([g.terms["headway"] for g in groups]).mean())
+                   if "headway" in groups[0].terms else math.nan,
                    "progress": float(np.concatenate([g.terms["efficiency"] for g in groups]).mean()),
                    "kl": _mean(stats, "kl"),
                    "grad_norm": max((s["grad_norm"] for s in stats), default=math.nan),
