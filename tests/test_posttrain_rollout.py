@@ -156,6 +156,21 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     assert all(math.isfinite(float(row["distill_loss"])) for row in logs[0])
     untimed = [[{k: v for k, v in row.items() if not k.startswith("seconds")} for row in log] for log in logs]
     assert untimed[0] == untimed[1]  # the same log but for the timings
+    # A log an older version wrote (a column fewer), with a row its checkpoint never saw: the resumed log
+    # keeps the checkpoint's rows under today's header.
+    old = tmp_path / "cut" / "log.csv"
+    with old.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    with old.open("w", newline="") as f:
+        writer = csv.DictWriter(f, [k for k in rows[0] if k != "headway_rate"], extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows([rows[0], rows[1], {**rows[1], "iteration": "3"}])
+    assert main([*common, "--out", str(tmp_path / "cut"), "--iterations", "3", "--resume"]) == 0
+    with old.open(newline="") as f:
+        resumed = list(csv.DictReader(f))
+    assert [r["iteration"] for r in resumed] == ["1", "2", "3"]
+    assert resumed[0]["headway_rate"] == "" and resumed[2]["headway_rate"] == "nan"  # today's header throughout
+    assert resumed[1]["reward_mean"] == rows[1]["reward_mean"] != resumed[2]["reward_mean"]
     with pytest.raises(SystemExit, match="STD1 <= STD2"):  # a one-line error before anything runs
         main([*common, "--out", str(tmp_path / "bad"), "--gate", "0.1,0.01"])
     assert not (tmp_path / "bad").exists()

@@ -306,6 +306,25 @@ def _progress(text: str) -> None:
         print(f"\r{text}", end="", file=sys.stderr, flush=True)
 
 
+def resumed_log(path: Path, iterations: int) -> list[dict[str, str]]:
+    """The rows of log.csv ``path`` up to the checkpoint's ``iterations``, the file rewritten (atomically) where
+    it holds more (a run stopped between its log row and its checkpoint) or other columns (an older version's:
+    the missing ones left empty), so that rows appended after them line up with the header."""
+    with path.open(newline="") as f:
+        reader = csv.DictReader(f)
+        rows = list(reader)
+        header = tuple(reader.fieldnames or ())
+    kept = [r for r in rows if int(r["iteration"]) <= iterations]
+    if header != COLUMNS or len(kept) < len(rows):
+        tmp = path.with_name(path.name + ".tmp")
+        with tmp.open("w", newline="") as f:
+            writer = csv.DictWriter(f, COLUMNS, restval="", extrasaction="ignore")
+            writer.writeheader()
+            writer.writerows(kept)
+        tmp.replace(path)
+    return kept
+
+
 def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]]:
     """Run VG-GRPO post-training to ``config.iterations``; returns this call's log rows (every method:
     `scorp_sumo.posttrain.methods.post_train`)."""
@@ -337,10 +356,9 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
     log_path = out / "log.csv"
     history: dict[str, list[float]] = {"grad_norm": [], "kl": []}
     if config.resume and log_path.is_file():
-        with log_path.open() as f:
-            for row in csv.DictReader(f):
-                history["grad_norm"].append(float(row["grad_norm"]))
-                history["kl"].append(float(row["kl"]))
+        for row in resumed_log(log_path, start):
+            history["grad_norm"].append(float(row["grad_norm"]))
+            history["kl"].append(float(row["kl"]))
     board = _tensorboard(out)
     rows = []
     with log_path.open("a" if config.resume else "w", newline="") as f, open_pool(config, sim) as pool:
