@@ -79,6 +79,11 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   2.4 % (17.1 → 15.8, 20.0 → 20.4, 19.2 → 19.6: lower for one seed), OR 47.2 → 43.2 ± 2.8 %, AS 8.5 → 8.7
   m/s; training windows CR 13.5 → 12.4 ± 4.3 %. --w-headway 8 --headway-s 1.5: CR 19.7 ± 2.7 %, OR 41.5 ±
   4.3 %, AS 8.8 m/s. Off-road falls as before; collisions stay within the spread between seeds.
+  --w-headway 4 resumed to 30 iterations: CR 17.5 ± 0.8 % (16.7, 18.3, 17.5: lower for every seed), OR
+  41.1 ± 4.7 % on those 60 windows; but on 60 fresh windows of the same held-out networks (generate seed
+  5000, never scored before) CR 17.1 ± 3.8 → 19.7 ± 1.9 %, OR 49.0 → 44.7 %: after many variants scored on
+  them, the 60 windows select; the collision figure is within the sampling noise (the pre-trained planner
+  alone reads CR 12.9-20.4 % on the fresh windows across evaluation seeds).
 """
 
 from __future__ import annotations
