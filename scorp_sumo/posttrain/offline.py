@@ -123,12 +123,14 @@ def dpo_epoch(policy: Planner, reference: Planner, samples: Sequence[Sample], op
     return log
 
 
-def planned_targets(planner: Planner, sample: Sample | Group) -> SceneContext:
-    """The group's scene once per candidate (G rows) with that candidate's plan as the target: the states the
-    dynamics roll out from its clean controls u^0, valid on the CAV rows only (the policy's actions)."""
-    g = sample.chain.shape[1]
+def planned_targets(planner: Planner, sample: Sample | Group, candidates: Sequence[int] | None = None) -> SceneContext:
+    """The group's scene once per candidate (G rows, or one per index of ``candidates``) with that candidate's
+    plan as the target: the states the dynamics roll out from its clean controls u^0, valid on the CAV rows only
+    (the policy's actions)."""
+    chosen = list(range(sample.chain.shape[1])) if candidates is None else list(candidates)
+    g = len(chosen)
     ctx = SceneContext.cat([sample.context] * g)
-    controls = planner.normalizer.denormalize(sample.chain[0, :, -1])  # (G, A, T, 2)
+    controls = planner.normalizer.denormalize(sample.chain[0, chosen, -1])  # (G, A, T, 2)
     states = rollout(ctx.state, controls, planner.config.dt)  # (G, A, T, 4) scene frame
     valid = (sample.agents[0] & sample.context.agent_valid[0])[None, :, None].expand(g, -1, states.shape[2])
     return dataclasses.replace(ctx, target_pose=states[..., :3], target_speed=states[..., 3],
@@ -169,7 +171,7 @@ def executed_targets(planner: Planner, groups: Sequence[Group], rows: str = "ave
         raise ValueError(f"executed_targets: rows must be one of {DISTILL_ROWS}, got {rows!r}")
     out = []
     for g in groups:
-        demo = planned_targets(planner, g).index(slice(g.best, g.best + 1))
+        demo = planned_targets(planner, g, [g.best])
         if rows == "averted":
             collided = torch.as_tensor(g.agent_collided)  # (G, A)
             averted = ~collided[g.best] & collided.any(0)  # (A,)
