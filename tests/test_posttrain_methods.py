@@ -182,6 +182,30 @@ def test_each_method_writes_a_checkpoint_evaluate_scores(method: str, rollouts: 
     assert logged["method"] == method
 
 
+def test_an_offline_method_resumes_to_the_same_weights_and_log(rollouts: Path, tmp_path: Path) -> None:
+    from scorp_sumo.posttrain.methods import post_train
+
+    def run(name: str, iterations: int, resume: bool = False) -> None:
+        post_train(_config(tmp_path / name, method="dpo", dataset=str(rollouts), iterations=iterations,
+                           resume=resume), quiet=True)
+
+    run("straight", 2)
+    run("cut", 1)
+    log = tmp_path / "cut" / "log.csv"
+    with log.open(newline="") as f:
+        (first,) = list(csv.DictReader(f))
+    with log.open("a", newline="") as f:  # a row its checkpoint never saw (stopped between the two)
+        csv.DictWriter(f, list(first)).writerow({**first, "iteration": "2"})
+    run("cut", 2, resume=True)
+    a, b = (torch.load(tmp_path / n / "last.pt", weights_only=True) for n in ("straight", "cut"))
+    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
+    logs = []
+    for name in ("straight", "cut"):
+        with (tmp_path / name / "log.csv").open(newline="") as f:
+            logs.append([{k: v for k, v in row.items() if k != "seconds"} for row in csv.DictReader(f)])
+    assert [r["iteration"] for r in logs[1]] == ["1", "2"] and logs[0] == logs[1]
+
+
 def test_split_lists_agree_with_the_scores_it_wrote(four_way_bundle: Path, tmp_path: Path) -> None:
     from scorp_sumo.evaluate.split import SplitConfig, split
     from scorp_sumo.sim.cosim import SimConfig

@@ -35,6 +35,7 @@ from scorp_sumo.posttrain.run import (
     RolloutEpisode,
     episode_seed,
     open_pool,
+    resumed_log,
     train,
     training_scenarios,
 )
@@ -119,6 +120,8 @@ def train_offline(config: PostTrainConfig, quiet: bool = False) -> list[dict[str
         optimizer.load_state_dict(state["optimizer"])
         generator.set_state(state["rng"])
         start = int(state["iteration"])
+        if (out / "log.csv").is_file():
+            resumed_log(out / "log.csv", start, OFFLINE_COLUMNS)
     rows = []
     with (out / "log.csv").open("a" if config.resume else "w", newline="") as f:
         writer = csv.DictWriter(f, OFFLINE_COLUMNS)

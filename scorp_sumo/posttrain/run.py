@@ -306,19 +306,19 @@ def _progress(text: str) -> None:
         print(f"\r{text}", end="", file=sys.stderr, flush=True)
 
 
-def resumed_log(path: Path, iterations: int) -> list[dict[str, str]]:
+def resumed_log(path: Path, iterations: int, columns: tuple[str, ...] = COLUMNS) -> list[dict[str, str]]:
     """The rows of log.csv ``path`` up to the checkpoint's ``iterations``, the file rewritten (atomically) where
-    it holds more (a run stopped between its log row and its checkpoint) or other columns (an older version's:
-    the missing ones left empty), so that rows appended after them line up with the header."""
+    it holds more (a run stopped between its log row and its checkpoint) or other columns than ``columns`` (an
+    older version's: the missing ones left empty), so that rows appended after them line up with the header."""
     with path.open(newline="") as f:
         reader = csv.DictReader(f)
         rows = list(reader)
         header = tuple(reader.fieldnames or ())
     kept = [r for r in rows if int(r["iteration"]) <= iterations]
-    if header != COLUMNS or len(kept) < len(rows):
+    if header != columns or len(kept) < len(rows):
         tmp = path.with_name(path.name + ".tmp")
         with tmp.open("w", newline="") as f:
-            writer = csv.DictWriter(f, COLUMNS, restval="", extrasaction="ignore")
+            writer = csv.DictWriter(f, columns, restval="", extrasaction="ignore")
             writer.writeheader()
             writer.writerows(kept)
         tmp.replace(path)
