@@ -4,6 +4,7 @@ in training and in closed loop, and generated bundles replay in the co-simulatio
 from __future__ import annotations
 
 import json
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +16,7 @@ from scorp_sumo.planner import get_preset
 from scorp_sumo.scene import build_context
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.train.data import BatchedBundles, BundleDataset, controlled_order, in_sumo, max_controlled, track_keys
-from scorp_sumo.train.generate import GenerateConfig, generate
+from scorp_sumo.train.generate import GenerateConfig, complete_routes, generate
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = get_preset("small")
@@ -137,6 +138,44 @@ def test_generated_bundles_load_and_replay_exactly(generated: list[Path]) -> Non
                 errors.append(np.hypot(snap.agents.x[r] - t.x[i, k], snap.agents.y[r] - t.y[i, k]))
         # Exact but for the followers of the CAV, which react to its moveToXY-implied speed.
         assert np.median(errors) < 1e-3 and max(errors) < 2.0
+
+
+def _route_gaps(state: str) -> set[str]:
+    """Routes the vehicles of a saved state refer to that it does not define."""
+    root = ET.fromstring(state)
+    return {v.get("route") for v in root.iter("vehicle")} - {r.get("id") for r in root.iter("route")}
+
+
+def test_scaled_copies_keep_their_routes_in_the_saved_state(tmp_path: Path) -> None:
+    # With --scale 2 every trip gets a copy ("v3.1") that shares its route ("!v3"); the light and the turn
+    # hold the copy back, so at a window's save its original has often arrived, and SUMO 1.28 then saves no
+    # such route (4 of these 8 windows before complete_routes).
+    trips = "".join(f'<trip id="v{i}" depart="{4 * i}" from="W_J1" to="J1_S1"/>' for i in range(60))
+    (tmp_path / "scaled.rou.xml").write_text(f"<routes>{trips}</routes>")
+    (tmp_path / "scaled.sumocfg").write_text(
+        f'<configuration><input><net-file value="{ROOT / "networks/sumo/arterial/arterial.net.xml"}"/>'
+        '<route-files value="scaled.rou.xml"/></input></configuration>')
+    config = GenerateConfig(windows=8, windows_per_run=8, warmup_s=30.0, stride_s=1.7, scales=(2.0,))
+    names = generate([tmp_path / "scaled.sumocfg"], tmp_path / "out", config, progress=False)
+    assert len(names) == 8
+    for name in names:
+        folder = tmp_path / "out" / name
+        assert not _route_gaps((folder / "state.xml").read_text()), name
+        with CoSim(ScenarioSource.from_bundle(folder), SimConfig(cav_selection="sdc")) as sim:
+            assert sim.reset().ids  # SUMO loads the state
+
+
+def test_complete_routes_adds_the_missing_definitions_and_names_the_unknown(tmp_path: Path) -> None:
+    state = tmp_path / "state.xml"
+    state.write_text('<snapshot>\n    <route id="!a" state="0" edges="e1 e2"/>\n'
+                     '    <vehicle id="a" route="!a" pos="0"/>\n    <vehicle id="a.1" route="!b" pos="0"/>\n'
+                     '    <flowState id="f"/>\n</snapshot>')
+    text = complete_routes(state, {"!b": ("e3", "e4"), "!c": ("e5",)})
+    root = ET.fromstring(text)
+    assert {r.get("id"): r.get("edges") for r in root.iter("route")} == {"!a": "e1 e2", "!b": "e3 e4"}
+    assert not _route_gaps(text) and "flowState" not in text
+    with pytest.raises(ValueError, match=r"state\.xml: .*\['!b'\]"):
+        complete_routes(state, {})
 
 
 def test_batches_are_deterministic_and_train_ready(generated: list[Path]) -> None:

@@ -47,6 +47,8 @@ _VEHICLE = 1  # WOMD ObjectType.VEHICLE
 # Flows are removed (the recorded vehicles are all there is), and so are the lights' states: the bundle's
 # signal program replays the recorded ones.
 _DROPPED_STATE = re.compile(r"\s*<(?:flowState|tlLogic)\b[^>]*/>")
+_ROUTE_DEF = re.compile(r'<route id="([^"]+)"')
+_VEHICLE_ROUTE = re.compile(r'<vehicle\b[^>]*?\sroute="([^"]+)"')
 
 
 @dataclass(frozen=True)
@@ -147,6 +149,7 @@ def run_job(job: RunJob, out_root: str, config: GenerateConfig) -> list[str]:
     tmp = Path(tempfile.mkdtemp(prefix="scorp-generate-"))
     tracks: dict[str, _Track] = {}
     signals: dict[int, dict[str, str]] = {}
+    routes: dict[int, dict[str, tuple[str, ...]]] = {}  # window → route id → edges, as saved with its state
     try:
         libsumo.start(["sumo", "-c", str(sumocfg), "--seed", str(job.seed), "--scale", f"{job.scale}",
                        "--step-length", f"{dt}", "--begin", "0", "--end", f"{(last_step + 1) * dt:.2f}",
@@ -160,6 +163,9 @@ def run_job(job: RunJob, out_root: str, config: GenerateConfig) -> list[str]:
                 signals[step] = {t: libsumo.trafficlight.getRedYellowGreenState(t) for t in tls_ids}
             if step in current:
                 libsumo.simulation.saveState(str(tmp / f"state-{current[step]}.xml"))
+                routes[current[step]] = {libsumo.vehicle.getRouteID(v): tuple(libsumo.vehicle.getRoute(v))
+                                         for v in (*libsumo.vehicle.getIDList(),
+                                                   *libsumo.simulation.getPendingVehicles())}
             libsumo.simulationStep()
         libsumo.close()
         net = _net_file(sumocfg)
@@ -170,13 +176,31 @@ def run_job(job: RunJob, out_root: str, config: GenerateConfig) -> list[str]:
             window = _Window(job, w, round(t0 / dt), config, tracks, signals, tuple(tls_ids))
             if window.sdc < 0:
                 continue  # nobody stays through the window
-            state = tmp / f"state-{w}.xml"
+            state = complete_routes(tmp / f"state-{w}.xml", routes[w])
             write_atomically(Path(out_root) / name,
                              lambda folder, window=window, state=state: window.write(folder, net, lanes, state))
             names.append(name)
         return names
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def complete_routes(state: Path, routes: dict[str, tuple[str, ...]]) -> str:
+    """The saved state's text with the route definitions SUMO left out, flows and light states removed.
+
+    With ``--scale`` > 1 a copy of a vehicle ("21.1") shares its original's route ("!21"); once the original
+    has arrived SUMO (1.28) saves the copy but not the route, and loading the state then fails ("The route
+    '!21' for vehicle '21.1' is not known"). ``routes`` (route id → edges of the vehicles at the save) fills
+    them in; a route neither saved nor known raises ValueError naming the file."""
+    text = _DROPPED_STATE.sub("", state.read_text())
+    missing = sorted(set(_VEHICLE_ROUTE.findall(text)) - set(_ROUTE_DEF.findall(text)))
+    unknown = [r for r in missing if r not in routes]
+    if unknown:
+        raise ValueError(f"{state}: the saved state refers to routes {unknown} that neither it nor SUMO defines")
+    at = text.find("<route ") if "<route " in text else text.find("<vehicle ")
+    added = "".join(f'<route id={quoteattr(r)} state="0" edges={quoteattr(" ".join(routes[r]))}/>\n    '
+                    for r in missing)
+    return text[:at] + added + text[at:]
 
 
 def _record(libsumo, from_sumo, tracks: dict[str, _Track], step: int) -> None:
@@ -247,11 +271,12 @@ class _Window:
         """SUMO time of window step k minus the recording's SUMO time of that step."""
         return -self.start * self.config.dt
 
-    def write(self, folder: Path, net: Path, lanes: list[tuple[int, np.ndarray, float]], state: Path) -> None:
+    def write(self, folder: Path, net: Path, lanes: list[tuple[int, np.ndarray, float]], state: str) -> None:
+        """Write the bundle into ``folder``; ``state``: the text of its state.xml (`complete_routes`)."""
         cfg, job, n = self.config, self.job, len(self.tracks)
         dt, s, k = cfg.dt, cfg.window_steps, self.current
         shutil.copyfile(net, folder / FILES["net"])
-        (folder / STATE_FILE).write_text(_DROPPED_STATE.sub("", state.read_text()))
+        (folder / STATE_FILE).write_text(state)
         (folder / FILES["signal_program"]).write_text(signal_program_xml(
             self.tls_ids, self.signals, dt, sumolib.net.readNet(str(net), withPrograms=True)))
         later = [i for i in range(n) if self.first[i] > k]
