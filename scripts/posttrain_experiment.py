@@ -12,16 +12,21 @@ Training data (`scorp train --data`), --train-data:
 - bundled: the six `networks/sumo/*/*.sumocfg` scenarios (SUMO's random flows and routes, seeded per
   episode; the 4 vehicles nearest the network centre as CAVs).
 Held-out: the windows that scripts/make_checkpoint.py generated on its held-out networks (netgenerate +
-randomTrips, never seen in pre-training); the script checks by network digest that none shares a
-network with the training data.
+randomTrips, never seen in pre-training), --episodes of them; or, with --held-out-windows N, N windows
+generated afresh on those networks (OUT/held_out_windows, `scorp generate` with --held-out-seed, scales
+0.6/1/1.5, five per SUMO run), never used to choose a variant. The script checks by network digest that no
+held-out network is a training one.
 Every training run is a `scorp train` command line, printed before it runs (a finished run is reused).
 Closed loop: the planner drives the CAVs for 8 s, one plan per second; for each seed s the pre-trained
 and seed s's post-trained checkpoint drive the same --episodes held-out episodes with evaluation seed s;
 CR / OR / AS / ADE are the episode means of each, and the table gives mean ± std over the seeds (the
-same on --episodes training episodes, to see whether the objective moves the metrics). The
-training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the
-policy in a CPU budget, and 1e-4 moves it too far for some seeds), a contact costing the rest of the reward
-horizon and per-CAV credit (the best of the variants measured in scorp_sumo/posttrain/update.py).
+same on --train-episodes training episodes, as many by default, to see whether the objective moves the
+metrics). Beside it, the paired difference post − pre on the same episodes: per seed its mean ± standard
+error over the episodes, and over all seeds' episodes together (a 1-2 point CR difference on 60 episodes
+is within that error). The training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's
+16 at 1e-5 hardly moves the policy in a CPU budget, and 1e-4 moves it too far for some seeds), a contact
+costing the rest of the reward horizon and per-CAV credit (the best of the variants measured in
+scorp_sumo/posttrain/update.py).
 --best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
 (what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
@@ -38,6 +43,7 @@ import shlex
 import subprocess
 import sys
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
@@ -131,13 +137,13 @@ def experiment(args: argparse.Namespace, data: list[Path], trained_on: list[Path
     print("mean group reward R_ENV per iteration (rows: seeds)")
     for s, last in runs.items():
         rewards = [r["reward_mean"] for r in log_rows(last.parent)]
-        slope = float(np.polyfit(np.arange(len(rewards)), rewards, 1)[0])
+        slope = float(np.polyfit(np.arange(len(rewards)), rewards, 1)[0]) if len(rewards) > 1 else float("nan")
         half = len(rewards) // 2
         print(f"  seed {s}: " + " ".join(f"{r:.3f}" for r in rewards)
               + f" | first half {np.mean(rewards[:half]):.3f}, second half {np.mean(rewards[half:]):.3f}, "
                 f"slope {slope:+.4f} per iteration")
         results["seeds"][s] = {"reward_mean": rewards, "slope": slope}
-    for where, scenarios in (("held-out", held), ("training", spread(trained_on, len(held)))):
+    for where, scenarios in (("held-out", held), ("training", spread(trained_on, args.train_episodes or len(held)))):
         per_seed: dict[str, list] = {"pre-trained": [], "post-trained": []}
         best = f"pre-trained, best of {args.best_of}"
         if args.best_of and where == "held-out":
@@ -157,7 +163,44 @@ def experiment(args: argparse.Namespace, data: list[Path], trained_on: list[Path
             agg = aggregate(rows)
             results[f"{name}, {where}"] = {k: list(agg[k]) for k in METRICS}
             print(f"  {name}: {format_aggregate({k: agg[k] for k in METRICS})}")
+        pairs = {s: (results["seeds"][s][f"post-trained, {where}"], results["seeds"][s][f"pre-trained, {where}"])
+                 for s in runs}
+        results[f"post - pre, {where}"] = {str(s): paired_difference(*p) for s, p in pairs.items()}
+        pooled = paired_difference([r for p in pairs.values() for r in p[0]], [r for p in pairs.values() for r in p[1]])
+        results[f"post - pre, {where}"]["pooled"] = pooled
+        print(f"  post − pre on the same {where} episodes, mean ± standard error:")
+        for s, diff in results[f"post - pre, {where}"].items():
+            print(f"    {'seed ' + s if s != 'pooled' else 'all seeds'}: {format_aggregate(diff)}")
     return results
+
+
+def paired_difference(post: list[dict[str, float]], pre: list[dict[str, float]]) -> dict[str, tuple[float, float]]:
+    """Per metric, the mean over episodes of post − pre (the same episodes in the same order) and its standard
+    error; an episode where either value is NaN (ADE without a log) is left out."""
+    out = {}
+    for k in METRICS:
+        d = np.array([a[k] - b[k] for a, b in zip(post, pre, strict=True)])
+        d = d[~np.isnan(d)]
+        out[k] = (float(d.mean()), float(d.std(ddof=1) / np.sqrt(d.size)) if d.size > 1 else 0.0) if d.size \
+            else (float("nan"), float("nan"))
+    return out
+
+
+def fresh_held_out(args: argparse.Namespace, split: dict) -> list[Path]:
+    """--held-out-windows windows generated on the held-out networks (reused when complete)."""
+    out = args.out / "held_out_windows"
+    config = GenerateConfig(windows=args.held_out_windows, windows_per_run=5, seed=args.held_out_seed, workers=2)
+    stamp = out / "generate.json"
+    if out.is_dir() and json.loads(stamp.read_text()) != json.loads(json.dumps(asdict(config))):
+        sys.exit(f"{out}: generated with other settings ({stamp}); remove it or choose another --out")
+    if not out.is_dir():  # written atomically: a folder there is complete
+
+        def write(tmp: Path) -> None:
+            generate([ROOT / r["sumocfg"] for r in split["held_out"]], tmp, config)
+            write_json(tmp / "generate.json", asdict(config))
+
+        write_atomically(out, write)
+    return sorted(p for p in out.iterdir() if p.is_dir())
 
 
 def ablation(args: argparse.Namespace, data: list[Path]) -> dict:
@@ -188,6 +231,12 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
     parser.add_argument("--iterations", type=int, default=15)
     parser.add_argument("--episodes", type=int, default=12, help="held-out closed-loop episodes per seed")
+    parser.add_argument("--held-out-windows", type=int, default=0, metavar="N",
+                        help="score on N windows generated afresh on the held-out networks instead (--episodes "
+                             "is then N; 0: make_checkpoint's held-out windows)")
+    parser.add_argument("--held-out-seed", type=int, default=6000, help="generate seed of --held-out-windows")
+    parser.add_argument("--train-episodes", type=int, default=0,
+                        help="training closed-loop episodes per seed (0: as many as held-out)")
     parser.add_argument("--train-data", choices=("generated", "bundled"), default="generated",
                         help="what post-training runs on (see above)")
     parser.add_argument("--train-windows", type=int, default=48, help="generated training windows")
@@ -203,6 +252,9 @@ def main() -> None:
     args = parser.parse_args()
     if args.best_of < 0:
         parser.error(f"--best-of must be >= 0, got {args.best_of}")
+    for name in ("held_out_windows", "train_episodes"):
+        if getattr(args, name) < 0:
+            parser.error(f"--{name.replace('_', '-')} must be >= 0, got {getattr(args, name)}")
     torch.set_num_threads(2)
     split_file = args.work / "split.json"
     if not split_file.is_file():
@@ -214,7 +266,8 @@ def main() -> None:
         write_json(args.out / "ablation.json.tmp", ablation(args, data))
         (args.out / "ablation.json.tmp").replace(args.out / "ablation.json")
         return
-    held = spread([args.work / "held_out" / n for n in split["held_out_bundles"]], args.episodes)
+    held = (fresh_held_out(args, split) if args.held_out_windows else
+            spread([args.work / "held_out" / n for n in split["held_out_bundles"]], args.episodes))
     print(f"training: {len(trained_on)} {args.train_data} scenarios on {len(networks)} networks; held-out: "
           f"{len(held)} windows of {len({h.name.split('-')[0] for h in held})} networks disjoint from them by "
           "network digest")

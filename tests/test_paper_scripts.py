@@ -40,3 +40,23 @@ def test_paper_script_runs_its_pipeline(script: str, rows: list[str], tmp_path: 
     assert all("eval-bundles" in r["scenario"] for r in results["episodes"])
     for name in rows:
         assert f"| {name} |" in done.stdout
+
+
+def test_posttrain_experiment_pairs_post_and_pre_on_the_same_episodes() -> None:
+    import importlib.util
+    import math
+
+    spec = importlib.util.spec_from_file_location("posttrain_experiment", ROOT / "scripts/posttrain_experiment.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    pre = [{"CR": 25.0, "OR": 50.0, "AS": 8.0, "ADE": 2.0}, {"CR": 0.0, "OR": 25.0, "AS": 9.0, "ADE": math.nan},
+           {"CR": 50.0, "OR": 0.0, "AS": 7.0, "ADE": 3.0}]
+    post = [{"CR": 0.0, "OR": 25.0, "AS": 8.5, "ADE": 1.0}, {"CR": 0.0, "OR": 25.0, "AS": 9.5, "ADE": 1.0},
+            {"CR": 25.0, "OR": 0.0, "AS": 7.0, "ADE": 4.0}]
+    diff = module.paired_difference(post, pre)
+    # CR differences -25, 0, -25: mean -50/3, sample std 25/sqrt(3), standard error (25/sqrt(3)) / sqrt(3).
+    assert diff["CR"] == pytest.approx((-50 / 3, 25 / 3))
+    assert diff["OR"] == pytest.approx((-25 / 3, 25 / 3))  # -25, 0, 0
+    assert diff["ADE"] == pytest.approx((0.0, 1.0))  # the NaN episode left out: -1, +1 (std sqrt(2), n = 2)
+    with pytest.raises(ValueError):  # not the same episodes
+        module.paired_difference(post[:2], pre)

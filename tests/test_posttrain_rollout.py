@@ -43,7 +43,7 @@ def test_rollout_step_scores_candidates_in_sumo_and_executes_the_best(bundle: Pa
         start = env.snapshot.time
         group, (_, reward, terminated, truncated, info) = rollout_step(env, planner, torch.Generator().manual_seed(0),
                                                                       candidates=4, horizon_steps=40)
-        assert group.rewards.shape == (4,) and group.best == int(np.argmax(group.rewards))
+        assert group.rewards.shape == (4,) and group.best == group.executed == int(np.argmax(group.rewards))
         assert len(set(np.round(group.rewards, 6))) > 1  # the candidates differ, and SUMO tells them apart
         assert group.plans.shape[:3] == (4, len(env.sim.cav_ids), 40)
         # The best candidate's first T_a steps were executed: the CAVs are where it planned them.
@@ -61,6 +61,26 @@ def test_rollout_step_scores_candidates_in_sumo_and_executes_the_best(bundle: Pa
         behaviour = (group.log_probs[0, candidate[0], position[0]] * group.agents).sum(-1)[None]
         torch.testing.assert_close(again, behaviour, atol=1e-3, rtol=1e-5)
         assert bool(group.agents.any())
+    finally:
+        env.close()
+
+
+def test_sample_mode_executes_one_draw_of_the_policy_not_the_best(bundle: Path) -> None:
+    planner, env = _planner_and_env(bundle)
+    cfg = planner.config
+    try:
+        for seed in range(6):  # a step whose best candidate is not the first draw, so the two modes differ
+            env.reset(seed=0)
+            group, (_, _, _, _, info) = rollout_step(env, planner, torch.Generator().manual_seed(seed), candidates=4,
+                                                     execute="sample")
+            if group.best != 0:
+                break
+        assert group.best == int(np.argmax(group.rewards)) != 0 and group.executed == 0
+        cav = np.stack([[s.agents.x[:s.num_cavs], s.agents.y[:s.num_cavs]] for s in info["snapshots"]])  # (T_a, 2, A)
+        drawn, best = (group.plans[c, :, : cfg.exec_steps, :2].transpose(1, 2, 0) for c in (0, group.best))
+        assert np.abs(cav - drawn).max() < 0.05 < np.abs(cav - best).max()
+        with pytest.raises(ValueError, match="execute must be one of"):
+            rollout_step(env, planner, torch.Generator(), execute="worst")
     finally:
         env.close()
 
@@ -221,6 +241,10 @@ def test_scorp_train_reward_and_advantage_flags_make_the_config() -> None:
     assert config.advantage_scale == "batch" and config.reward_config() == RewardConfig()
     with pytest.raises(SystemExit, match="advantage_scale must be one of"):
         config_from_args(PostTrainConfig, parser.parse_args(["--advantage-scale", "global"]))
+    assert config.execute == "best"  # the paper's rollouts unless told otherwise
+    assert config_from_args(PostTrainConfig, parser.parse_args(["--execute", "sample"])).execute == "sample"
+    with pytest.raises(SystemExit, match="execute must be one of"):
+        config_from_args(PostTrainConfig, parser.parse_args(["--execute", "worst"]))
 
 
 def test_fast_reward_mode_scores_without_sumo_and_checks_agreement_when_asked(bundle: Path,

@@ -29,6 +29,7 @@ from scorp_sumo.sim.cosim import Snapshot
 from scorp_sumo.sim.env import ScorpEnv, branch_reward
 
 REWARD_MODES = ("sumo", "fast")
+EXECUTE_MODES = ("best", "sample")
 
 
 @dataclass
@@ -41,8 +42,9 @@ class Group:
     agents: torch.Tensor  # (1, A) bool: the CAV rows (controlled and valid): the actions of the policy
     plans: np.ndarray  # (G, A_cav, H, 4) the candidates' CAV states in SUMO coordinates over the reward horizon
     rewards: np.ndarray  # (G,) R_ENV over the reward horizon
-    best: int  # the candidate executed (its first T_a steps)
+    best: int  # the best candidate by R_ENV
     agree: bool | None = None  # whether the other reward mode picked the same best candidate (None: not checked)
+    executed: int | None = None  # the candidate whose first T_a steps were executed (None: the best)
     seconds: dict[str, float] = dataclasses.field(default_factory=dict)  # sample, branch, reward, execute
     terms: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)  # term -> (G,) per agent-step, unweighted
     agent_rewards: np.ndarray | None = None  # (G, A) each CAV row's own R_ENV (0 in other rows)
@@ -81,12 +83,16 @@ def fast_rewards(env: ScorpEnv, snap: Snapshot, plans: np.ndarray) -> Reward:
 
 def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, candidates: int = 10,
                  horizon_steps: int = 40, sample_sigma_min: float = 0.2, reward: str = "sumo",
-                 check: bool = True) -> tuple[Group, tuple]:
-    """Sample, score (``reward``: "sumo" branches or "fast"), execute the best: returns the group and
+                 check: bool = True, execute: str = "best") -> tuple[Group, tuple]:
+    """Sample, score (``reward``: "sumo" branches or "fast"), execute one candidate: returns the group and
     ``env.follow``'s 5-tuple of the executed T_a steps. ``check``: also find the other mode's best candidate.
-    ``env`` must have been reset."""
+    ``execute``: "best" (the paper's: the best of G by R_ENV) or "sample" (candidate 0, one draw of the policy
+    as closed-loop evaluation drives it, so the rollouts visit the states the planner reaches by itself, not
+    those of its best of G). ``env`` must have been reset."""
     if reward not in REWARD_MODES:
         raise ValueError(f"rollout_step: reward must be one of {REWARD_MODES}, got {reward!r}")
+    if execute not in EXECUTE_MODES:
+        raise ValueError(f"rollout_step: execute must be one of {EXECUTE_MODES}, got {execute!r}")
     snap = env.snapshot
     if snap is None:
         raise RuntimeError("rollout_step: reset the environment first")
@@ -122,13 +128,14 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     rewards = scored.total  # (G,)
     best = int(np.argmax(rewards))
     agree = bool(int(np.argmax(other.total)) == best) if other is not None else None
-    result = env.follow(plans[best, :, : cfg.exec_steps])
+    executed = best if execute == "best" else 0  # the candidates are independent draws: 0 is any one
+    result = env.follow(plans[executed, :, : cfg.exec_steps])
     lap("execute")
     agents = ctx.agent_valid & ctx.agent_controlled  # (1, A)
     own = scene_rows(scored.per_agent, chosen, n, agents.shape[1])  # (G, A)
     collided = scene_rows(scored.terms["collision"] < 0, chosen, n, agents.shape[1])  # (G, A)
-    return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, seconds,
+    return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, executed, seconds,
                  step_rates(scored, plans.shape[2]), own, collided), result
 
 
-__all__ = ["REWARD_MODES", "Group", "fast_rewards", "rollout_step", "scene_rows", "step_rates"]
+__all__ = ["EXECUTE_MODES", "REWARD_MODES", "Group", "fast_rewards", "rollout_step", "scene_rows", "step_rates"]

@@ -39,7 +39,7 @@ from scorp_sumo.metrics.reward import RewardConfig
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
 from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, SCALES, gate_branch
 from scorp_sumo.posttrain.offline import DISTILL_ROWS, executed_targets, sft_epoch
-from scorp_sumo.posttrain.rollout import REWARD_MODES, Group, rollout_step
+from scorp_sumo.posttrain.rollout import EXECUTE_MODES, REWARD_MODES, Group, rollout_step
 from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, update_epoch
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
@@ -75,6 +75,9 @@ class PostTrainConfig:
     reward: str = field(default="sumo", metadata={
         "help": "sumo: every candidate scored in a SUMO branch, the background reacting; fast: planned "
                 "trajectories against a constant-velocity background"})
+    execute: str = field(default="best", metadata={
+        "help": "best: each outer step executes the best candidate by R_ENV (the paper's); sample: one candidate "
+                "as drawn, as evaluation drives the planner, so the rollouts visit the states it reaches by itself"})
     # R_ENV's options (REWARD_OPTIONS): RewardConfig's fields of the same names, defaults and help texts.
     w_collision: float = field(default=RewardConfig.w_collision, metadata=_REWARD_FIELDS["w_collision"].metadata)
     w_offroad: float = field(default=RewardConfig.w_offroad, metadata=_REWARD_FIELDS["w_offroad"].metadata)
@@ -163,6 +166,8 @@ class PostTrainConfig:
             raise ValueError("PostTrainConfig.candidates must be >= 2 (a group needs a spread)")
         if self.reward not in REWARD_MODES:
             raise ValueError(f"PostTrainConfig.reward must be one of {REWARD_MODES}, got {self.reward!r}")
+        if self.execute not in EXECUTE_MODES:
+            raise ValueError(f"PostTrainConfig.execute must be one of {EXECUTE_MODES}, got {self.execute!r}")
         if self.credit not in CREDITS:
             raise ValueError(f"PostTrainConfig.credit must be one of {CREDITS}, got {self.credit!r}")
         if self.advantage_scale not in SCALES:
@@ -264,7 +269,7 @@ class RolloutEpisode:
                                                 and len(groups) % config.agreement_every == 0)
             group, (_, _, terminated, truncated, info) = rollout_step(
                 env, planner, generator, config.candidates, config.horizon_steps, config.sample_sigma_min,
-                config.reward, check)
+                config.reward, check, config.execute)
             groups.append(group)
             steps += len(info["snapshots"])
             if terminated or truncated:

@@ -84,6 +84,20 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   5000, never scored before) CR 17.1 ± 3.8 → 19.7 ± 1.9 %, OR 49.0 → 44.7 %: after many variants scored on
   them, the 60 windows select; the collision figure is within the sampling noise (the pre-trained planner
   alone reads CR 12.9-20.4 % on the fresh windows across evaluation seeds).
+- Scored on 360 windows generated afresh on the held-out networks (scripts/posttrain_experiment.py
+  --held-out-windows 360: generate seed 6000, demand 0.6 / 1 / 1.5), post − pre paired on the same episodes
+  (mean ± standard error): that 30-iteration run, CR +2.4 ± 0.9, −0.5 ± 0.8, +1.3 ± 0.8 points (pooled +1.1
+  ± 0.5; 21.3 ± 1.1 → 22.3 ± 0.9 %), OR −9.2 ± 1.1, −4.4 ± 0.8, −5.8 ± 1.0 (pooled −6.5 ± 0.6; 45.7 → 39.2
+  %), AS +0.35 m/s. Off-road falls for certain; collisions rise by about a point.
+- Seed 0, --w-headway 4, 40 iterations on 240 training windows (generate seed 2000, demand 0.6 / 1 / 1.5;
+  the 48 above are its first), paired on the 60 held-out windows: CR −0.4 ± 1.8, OR −6.3 ± 2.4 points; on
+  30 training windows CR +3.3 ± 2.6, OR −11.7 ± 2.9. The same executing one sample of the policy instead of
+  the best (`--execute sample`, rollout.py), so the rollouts visit the states the planner reaches by itself:
+  CR −0.4 ± 1.8, OR −8.8 ± 2.8; training windows CR +2.5 ± 1.8, OR −8.3 ± 3.0. Driving the 120 validation
+  windows (those 60 and the 60 fresh ones) with the rollouts' sampling std (σ_min 0.2 instead of the DDPM
+  std) raises CR for both planners (pre-trained 22.5 %) and leaves the difference within its error (−1.0 ±
+  1.5 and −0.4 ± 1.5). Neither more and denser training scenes nor on-policy states carry the collision
+  part of best-of-G into the policy.
 """
 
 from __future__ import annotations
