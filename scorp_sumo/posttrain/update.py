@@ -98,6 +98,11 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   std) raises CR for both planners (pre-trained 22.5 %) and leaves the difference within its error (−1.0 ±
   1.5 and −0.4 ± 1.5). Neither more and denser training scenes nor on-policy states carry the collision
   part of best-of-G into the policy.
+- A gate that keeps only the CAV rows whose candidates differ by more than progress (`--gate 0.3,0.6`: a
+  1 m/s speed difference is ~0.27 of a step's reward, a contact at mid-horizon ~4; 52-92 % of groups
+  dropped, 71 % on average), seed 0, 30 iterations on the 48 windows: on the 60 held-out windows CR −2.5 ±
+  2.1, OR −8.3 ± 3.0 points, but on the 120 validation windows CR −0.2 ± 1.4, OR −8.8 ± 1.9; training
+  windows CR +1.7 ± 2.9. Concentrating the update on the groups with contacts does not lower CR either.
 """
 
 from __future__ import annotations
