@@ -3,6 +3,7 @@
     for iteration:
         rollouts: the iteration's episodes (scenarios cycled) over the worker pool, each with θ_old's weights;
                   every T_a steps rollout_step: G candidates scored (SUMO branches or fast), the best executed
+                  (--execute sample: the first, one draw of the policy)
         update_epoch over the iteration's groups (mini-batches of sampled (candidate, step) pairs)
         --distill-epochs (0 by default): epochs of the pre-training loss on the executed candidates' plans
         log.csv row (and TensorBoard when installed), collapse alarm, atomic checkpoint RUN/last.pt
