@@ -102,7 +102,8 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   1 m/s speed difference is ~0.27 of a step's reward, a contact at mid-horizon ~4; 52-92 % of groups
   dropped, 71 % on average), seed 0, 30 iterations on the 48 windows: on the 60 held-out windows CR −2.5 ±
   2.1, OR −8.3 ± 3.0 points, but on the 120 validation windows CR −0.2 ± 1.4, OR −8.8 ± 1.9; training
-  windows CR +1.7 ± 2.9. Concentrating the update on the groups with contacts does not lower CR either.
+  windows CR +1.7 ± 2.9; seed 1: CR +0.6 ± 1.3, OR −6.7 ± 1.5 on the 120. Concentrating the update on the
+  groups with contacts does not lower CR either.
 """
 
 from __future__ import annotations
