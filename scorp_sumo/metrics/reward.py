@@ -90,15 +90,10 @@ def within_headway(boxes: np.ndarray, speed: np.ndarray, valid: np.ndarray, othe
     ahead[..., 0] += 0.5 * reach * np.cos(heading)
     ahead[..., 1] += 0.5 * reach * np.sin(heading)
     ahead[..., 3] += reach
-    lead = np.broadcast_shapes(boxes.shape[:-3], others.shape[:-3])
-    everyone = np.concatenate([np.broadcast_to(boxes, (*lead, *boxes.shape[-3:])),
-                               np.broadcast_to(others, (*lead, *others.shape[-3:]))], axis=-3)  # (..., A+B, T, 5)
-    everyone_valid = np.concatenate([np.broadcast_to(valid, (*lead, *valid.shape[-2:])),
-                                     np.broadcast_to(others_valid, (*lead, *others_valid.shape[-2:]))], axis=-2)
-    hit = cross_overlap(ahead, valid, everyone, everyone_valid)  # (..., A, A+B, T)
+    hit = cross_overlap(ahead, valid, boxes, valid)  # (..., A, A, T)
     a = boxes.shape[-3]
     hit[..., np.arange(a), np.arange(a), :] = False  # not its own box
-    return hit.any(axis=-2)
+    return hit.any(axis=-2) | cross_overlap(ahead, valid, others, others_valid).any(axis=-2)  # (..., A, T)
 
 
 def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: np.ndarray, bg_boxes: np.ndarray,

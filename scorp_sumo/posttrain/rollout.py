@@ -43,8 +43,8 @@ class Group:
     plans: np.ndarray  # (G, A_cav, H, 4) the candidates' CAV states in SUMO coordinates over the reward horizon
     rewards: np.ndarray  # (G,) R_ENV over the reward horizon
     best: int  # the best candidate by R_ENV
+    executed: int  # the candidate whose first T_a steps were executed
     agree: bool | None = None  # whether the other reward mode picked the same best candidate (None: not checked)
-    executed: int | None = None  # the candidate whose first T_a steps were executed (None: the best)
     seconds: dict[str, float] = dataclasses.field(default_factory=dict)  # sample, branch, reward, execute
     terms: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)  # term -> (G,) per agent-step, unweighted
     agent_rewards: np.ndarray | None = None  # (G, A) each CAV row's own R_ENV (0 in other rows)
@@ -134,7 +134,7 @@ def rollout_step(env: ScorpEnv, planner: Planner, generator: torch.Generator, ca
     agents = ctx.agent_valid & ctx.agent_controlled  # (1, A)
     own = scene_rows(scored.per_agent, chosen, n, agents.shape[1])  # (G, A)
     collided = scene_rows(scored.terms["collision"] < 0, chosen, n, agents.shape[1])  # (G, A)
-    return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, agree, executed, seconds,
+    return Group(ctx, out.chain, out.log_probs, agents, plans, rewards, best, executed, agree, seconds,
                  step_rates(scored, plans.shape[2]), own, collided), result
 
 
