@@ -104,6 +104,20 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   2.1, OR −8.3 ± 3.0 points, but on the 120 validation windows CR −0.2 ± 1.4, OR −8.8 ± 1.9; training
   windows CR +1.7 ± 2.9; seed 1: CR +0.6 ± 1.3, OR −6.7 ± 1.5 on the 120. Concentrating the update on the
   groups with contacts does not lower CR either.
+- Where the collision part is lost: on the scenes it trains on, the update does lower CR, but only with many
+  visits per scene. Seed 0, 30 iterations of 4 episodes on 4 training windows where the pre-trained planner
+  collides (one per episode, each visited 30 times): the candidates' collision rate falls from 0.27 (first 5
+  iterations) to 0.19 (last 5), and driving those 4 windows 10 times each with fresh seeds, CR 58.1 → 48.8 %
+  (paired −9.4 ± 4.4 points), OR −6.9 ± 2.4. Spread over 91 such windows (those of the 240 where the
+  pre-trained planner collided with evaluation seed 0; 30 iterations of 6 episodes, each window visited about
+  twice), CR rises on those same windows under a fresh seed (+2.8 ± 1.3 points, OR −5.5 ± 1.9, AS +0.26 m/s)
+  and on the 120 validation windows (+1.5 ± 1.6, OR −7.3 ± 1.9); with all 200 pairs per group instead of 40
+  (5 times the update work per episode) +1.7 ± 2.0 on them and +0.2 ± 1.6 on the 120 (OR −4.8 ± 1.8, AS
+  +0.34 m/s). What a scene's contacts teach stays with that scene, while what every group teaches (keep to
+  the road, go faster) carries over: in a 30-minute CPU budget, too few visits per scene. Both levers
+  together on the 91 windows (`--gate 0.3,0.6`, 200 pairs per group), on the 120: CR −1.3 ± 1.5, OR −9.4 ±
+  1.8 points, AS +0.16 m/s after 30 iterations; its checkpoint one iteration earlier read CR +1.5 ± 1.6:
+  from one iteration to the next CR moves by more than the differences measured here.
 """
 
 from __future__ import annotations
