@@ -117,7 +117,8 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   the road, go faster) carries over: in a 30-minute CPU budget, too few visits per scene. Both levers
   together on the 91 windows (`--gate 0.3,0.6`, 200 pairs per group), on the 120: CR −1.3 ± 1.5, OR −9.4 ±
   1.8 points, AS +0.16 m/s after 30 iterations; its checkpoint one iteration earlier read CR +1.5 ± 1.6:
-  from one iteration to the next CR moves by more than the differences measured here.
+  from one iteration to the next CR moves by more than the differences measured here. On the 360 windows
+  (seed 0): CR +1.1 ± 1.0, OR −11.2 ± 1.2 points, AS +0.08 m/s.
 """
 
 from __future__ import annotations
