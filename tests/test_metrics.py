@@ -367,6 +367,52 @@ def test_collision_persists_from_first_contact_to_the_end_of_the_horizon():
     np.testing.assert_allclose(ends.terms["efficiency"][1], steps.terms["efficiency"][1])
 
 
+def test_at_fault_spares_the_agent_hit_from_behind_or_standing_and_charges_the_rest():
+    from scorp_sumo.metrics.geometry import overlaps_at_fault
+
+    # (A=4, T=2, 5): 0 runs into the back of 1; 2 meets a background car head-on; 3 stands, a car backs into it.
+    boxes = np.zeros((4, 2, 5))
+    boxes[..., 3:] = 4.5, 2.0
+    boxes[0, :, 0], boxes[1, :, 0] = 0.0, 4.0
+    boxes[2, :, :2] = 100.0, 0.0
+    boxes[3, :, :2] = 200.0, 0.0
+    boxes[0, 1, 1] = 30.0  # step 1: 0 has swerved away, nothing overlaps it
+    others = np.zeros((2, 2, 5))
+    others[..., 3:] = 4.5, 2.0
+    others[0, :, :3] = 104.0, 0.0, math.pi  # facing 2
+    others[1, :, :2] = 196.0, 0.5  # behind 3's centre, which heads east
+    speed = np.full((4, 2), 5.0)
+    speed[3] = 0.0
+    valid, others_valid = np.ones((4, 2), bool), np.ones((2, 2), bool)
+    fault = overlaps_at_fault(boxes, speed, valid, others, others_valid)  # (A, T)
+    contact = overlaps_any(boxes, valid, others, others_valid)
+    assert contact[:, 0].all() and contact[:, 1].tolist() == [False, False, True, True]
+    assert fault[:, 0].tolist() == [True, False, True, False]  # the follower and both head-on, not the hit ones
+    assert fault[:, 1].tolist() == [False, False, True, False]
+    boxes[1, :, 2] = math.pi  # 1 turned round: now 0 and 1 meet head-on, each at fault
+    assert overlaps_at_fault(boxes, speed, valid, others, others_valid)[:2, 0].tolist() == [True, True]
+    speed[3] = 1.0  # 3 moving, still hit from behind: not its fault
+    assert not overlaps_at_fault(boxes, speed, valid, others, others_valid)[3].any()
+    others_valid[1] = False
+    assert not overlaps_any(boxes, valid, others, others_valid)[3].any()
+    t = overlaps_at_fault(*(torch.as_tensor(x) for x in (boxes[None], speed, valid, others, others_valid)))
+    assert t.shape == (1, 4, 2) and t.dtype == torch.bool  # tensors and leading dims, as overlaps_any
+
+
+def test_at_fault_reward_charges_the_follower_not_the_leader():
+    states, size, valid, bg, bg_size, bg_valid, routes, road = reward_inputs()
+    states[:, 1, :, 1] = states[:, 0, :, 1]  # agent 1 drives in agent 0's lane ...
+    states[:, 1, :, 0] = states[:, 0, :, 0] + 3.0  # ... 3 m ahead of it: overlapping all the way
+    bg_valid[:] = False
+    every = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road, RewardConfig(s_max=1.0))
+    fault = fast_planning_reward(states, size, valid, bg, bg_size, bg_valid, routes, road,
+                                 RewardConfig(s_max=1.0, at_fault=True))
+    np.testing.assert_allclose(every.terms["collision"], -40.0)  # both agents, every step of the horizon
+    np.testing.assert_allclose(fault.terms["collision"][:, 0], -40.0)  # the follower
+    np.testing.assert_allclose(fault.terms["collision"][:, 1], 0.0)  # the leader is hit from behind
+    assert (fault.per_agent[:, 1] > every.per_agent[:, 1]).all()  # ... and keeps its progress too
+
+
 def test_headway_flags_who_would_reach_another_within_the_time_and_no_one_else():
     from scorp_sumo.metrics.reward import within_headway
 
@@ -502,3 +548,37 @@ def test_real_sumo_rear_end_and_side_swipe(tmp_path):
     sumo_side = [frozenset(("left", "right")) in r for r in reported]
     assert any(sumo_rear[10:]) and not any(sumo_rear[:10])  # SUMO sees the rear-end ...
     assert not any(sumo_side)  # ... and misses the side-swipe that our check counts
+
+
+def test_first_contacts_tell_the_partner_the_geometry_and_the_fault():
+    from scorp_sumo.metrics.contacts import contact_table, first_contacts
+
+    # S = 3 steps. CAV 0 (east, 8 m/s) runs into the back of CAV 1 at step 1; CAV 2 meets a background car
+    # head-on at step 2; CAV 3 never touches anything.
+    ctrl = np.zeros((4, 3, 5))
+    ctrl[..., 3:] = 4.5, 2.0
+    ctrl[0, :, 0] = [-10.0, 0.0, 0.0]
+    ctrl[1, :, 0] = 4.0
+    ctrl[2, :, :2] = 100.0, 0.0
+    ctrl[3, :, :2] = 300.0, 0.0
+    bg = np.zeros((2, 3, 5))
+    bg[..., 3:] = 4.5, 2.0
+    bg[0, :, :3] = [[120.0, 0.0, math.pi], [110.0, 0.0, math.pi], [104.0, 0.0, math.pi]]
+    bg[1, :, :2] = 500.0, 0.0
+    speed = np.full((4, 3), 8.0)
+    speed[1] = 0.0
+    valid, bg_valid = np.ones((4, 3), bool), np.ones((2, 3), bool)
+    m = episode_metrics(ctrl, speed, valid, bg, bg_valid, None, ctrl[..., :2], valid)
+    contacts = first_contacts(ctrl, speed, valid, bg, bg_valid, m.first_collision)
+    by_agent = {c.agent: c for c in contacts}
+    assert sorted(by_agent) == [0, 1, 2]  # CAV 3 is clear
+    follower, leader, head_on = by_agent[0], by_agent[1], by_agent[2]
+    assert (follower.step, follower.with_controlled, follower.partner) == (1, True, 1)
+    assert (follower.where, follower.heading, follower.at_fault) == ("front", "same", True)
+    assert (leader.where, leader.heading, leader.at_fault, leader.speed) == ("rear", "same", False, 0.0)
+    assert (head_on.step, head_on.with_controlled, head_on.partner) == (2, False, 0)
+    assert (head_on.where, head_on.heading, head_on.at_fault) == ("front", "opposite", True)
+    assert head_on.kind == "background front opposite"
+    table = contact_table(contacts, 4)
+    assert table.startswith("3 first contacts of 4 controlled agents (CR 75.00 %), 2 at fault, 2 with another CAV")
+    assert "CAV rear same" in table and len(table.splitlines()) == 2 + 3

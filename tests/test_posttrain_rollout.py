@@ -233,8 +233,9 @@ def test_scorp_train_reward_and_advantage_flags_make_the_config() -> None:
         return config_from_args(PostTrainConfig, parser.parse_args(list(flags))).reward_config()
 
     assert reward() == RewardConfig()  # the paper's R_ENV unless told otherwise
-    assert reward("--collision-persists", "--clip-progress", "--s-max", "1.4", "--w-offroad", "2") == RewardConfig(
-        w_offroad=2.0, collision_persists=True, clip_progress=True, s_max=1.4)
+    assert reward("--collision-persists", "--clip-progress", "--s-max", "1.4", "--w-offroad", "2",
+                  "--at-fault") == RewardConfig(w_offroad=2.0, collision_persists=True, clip_progress=True, s_max=1.4,
+                                                at_fault=True)
     with pytest.raises(SystemExit, match="s_max must be > 0"):  # a one-line error
         reward("--s-max", "0")
     config = config_from_args(PostTrainConfig, parser.parse_args(["--advantage-scale", "batch"]))

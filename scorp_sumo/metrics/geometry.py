@@ -172,6 +172,43 @@ def overlaps_any(boxes: Array, valid: Array, others: Array | None = None, others
     return hit
 
 
+def at_fault(box: Array, speed: Array, other: Array, stopped: float = 0.05) -> Array:
+    """Broadcastable boxes (..., 5), speeds (...) of agents in contact with ``other`` (..., 5) → (...) bool: the
+    agent is moving (|speed| > ``stopped`` m/s) and the other's centre is not behind its own along its heading."""
+    xp = namespace(box)
+    ahead = (other[..., 0] - box[..., 0]) * xp.cos(box[..., 2]) + (other[..., 1] - box[..., 1]) * xp.sin(box[..., 2])
+    return (ahead >= 0) & (xp.abs(speed) > stopped)
+
+
+def overlaps_at_fault(boxes: Array, speed: Array, valid: Array, others: Array, others_valid: Array,
+                      stopped: float = 0.05) -> Array:
+    """(..., A, T) bool: the agent overlaps another agent and is at fault for it, as nuPlan's at-fault
+    collisions: not when it is stopped (|speed| <= ``stopped`` m/s) nor when the other's centre lies behind its
+    own along its heading (it is hit from behind). A contact can be both agents' fault (head-on, a side-swipe
+    of two moving agents abreast) or neither's.
+
+    boxes (..., A, T, 5), speed (..., A, T), valid (..., A, T); others (..., B, T, 5), others_valid (..., B, T)
+    as cross_overlap; the others' own fault is not asked.
+    """
+    n_a, steps = boxes.shape[-3], boxes.shape[-2]
+
+    def flags(lead: tuple[int, ...], hits: tuple[Array, ...], partners: Array, both: bool) -> Array:
+        out = _bool_zeros((int(np.prod(lead)), n_a, steps), boxes)
+        box_a, v_a = _merge_leading(boxes, lead, 3), _merge_leading(speed, lead, 2)  # (L, A, T, 5), (L, A, T)
+        box_b = _merge_leading(partners, lead, 3)
+        m, i, j, t = hits
+
+        hit = at_fault(box_a[m, i, t], v_a[m, i, t], box_b[m, j, t], stopped)  # (P,)
+        out[m[hit], i[hit], t[hit]] = True
+        if both:  # pairwise: j against i as well
+            hit = at_fault(box_a[m, j, t], v_a[m, j, t], box_a[m, i, t], stopped)
+            out[m[hit], j[hit], t[hit]] = True
+        return out.reshape((*lead, n_a, steps))
+
+    hit = flags(*_overlap_hits(boxes, valid, boxes, valid, pairwise=True), boxes, both=True)
+    return hit | flags(*_overlap_hits(boxes, valid, others, others_valid, pairwise=False), others, both=False)
+
+
 @dataclass(frozen=True)
 class OffroadMap:
     """Where a point is on the road: the drivable-area polygon, optionally widened by WOMD road edges.

@@ -7,14 +7,14 @@ a per-step reward (the mean over the horizon, not the sum), so its scale does no
 variance gate's thresholds (std1/std2 = 0.03/0.06) are in units of one step's reward.
 
 R_coll(h) = -1 where the agent's box overlaps any other valid agent (controlled or background: vehicles,
-pedestrians, cyclists) at step h (``collision_persists``: at its first such step and every valid step
-after it); R_offroad(h) = -1 where a corner is off the road; R_eff(h) = max((s_h - s_{h-1}) / s_max, 0)
-with s the arc length along the agent's route, 0 at a step with a collision or off the road
-(``safe_progress``: cutting across the kerb or through a car earns no progress); R_kin(h) = -1 where
-the step h-1 → h is kinematically infeasible (weight 0 by default: logged only); R_head(h) = -1 where
-R_coll(h) is 0 and the agent's box, stretched forward by ``headway_s`` seconds at its speed, overlaps
-another valid agent: it would reach it within that time (weight 0 by default, the paper's R_ENV: then
-not computed, and absent from ``terms``). See docs/metrics.md.
+pedestrians, cyclists) at step h (``collision_persists``: at its first such step and every valid step after
+it; ``at_fault``: only the contacts it is at fault for, `overlaps_at_fault`); R_offroad(h) = -1 where a
+corner is off the road; R_eff(h) = max((s_h - s_{h-1}) / s_max, 0) with s the arc length along the agent's
+route, 0 at a step with a collision or off the road (``safe_progress``: cutting across the kerb or through a
+car earns no progress); R_kin(h) = -1 where the step h-1 → h is kinematically infeasible (weight 0 by
+default: logged only); R_head(h) = -1 where R_coll(h) is 0 and the agent's box, stretched forward by
+``headway_s`` seconds at its speed, overlaps another valid agent: it would reach it within that time (weight
+0 by default, the paper's R_ENV: then not computed, and absent from ``terms``). See docs/metrics.md.
 
 Trajectories have T = H + 1 states: index 0 is the current state (the same for every candidate),
 1..H the states after each planned step.
@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from scorp_sumo.metrics.geometry import OffroadMap, cross_overlap, overlaps_any
+from scorp_sumo.metrics.geometry import OffroadMap, cross_overlap, overlaps_any, overlaps_at_fault
 from scorp_sumo.metrics.motion import KinematicsConfig, Routes, constant_velocity, infeasible_steps, progress_steps
 
 TERMS = ("collision", "offroad", "efficiency", "kinematics", "headway")
@@ -57,6 +57,11 @@ class RewardConfig:
         "help": "a collision ends the agent's drive: R_coll = -1 from its first overlap to the end of the horizon "
                 "(and, with safe_progress, no progress after it), as CR counts any contact; off: only the "
                 "steps of overlap are penalised"})
+
+    at_fault: bool = field(default=False, metadata={
+        "help": "R_coll charges an agent only for the contacts it is at fault for (nuPlan's rule: not when "
+                "stopped, nor when hit from behind), so a CAV rear-ended by another is not taught to speed up; "
+                "off: every contact, as CR counts them"})
 
     def __post_init__(self) -> None:
         for name in ("w_collision", "w_offroad", "w_efficiency", "w_kinematics", "w_headway", "headway_s"):
@@ -111,7 +116,11 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
         raise ValueError(f"planning_reward: expected T = horizon + 1 = {config.horizon + 1} states, got {t}")
     ctrl_valid, bg_valid = np.asarray(ctrl_valid, bool), np.asarray(bg_valid, bool)
     step_valid = ctrl_valid[..., 1:]  # (G, A, H)
-    coll = overlaps_any(ctrl_boxes[..., 1:, :], step_valid, bg_boxes[..., 1:, :], bg_valid[..., 1:])  # (G, A, H)
+    if config.at_fault:
+        coll = overlaps_at_fault(ctrl_boxes[..., 1:, :], ctrl_speed[..., 1:], step_valid, bg_boxes[..., 1:, :],
+                                 bg_valid[..., 1:])  # (G, A, H)
+    else:
+        coll = overlaps_any(ctrl_boxes[..., 1:, :], step_valid, bg_boxes[..., 1:, :], bg_valid[..., 1:])
     if config.collision_persists:
         coll = np.logical_or.accumulate(coll, axis=-1) & step_valid
     off = (road.boxes_offroad(ctrl_boxes[..., 1:, :], step_valid) if road is not None

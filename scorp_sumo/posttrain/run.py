@@ -85,6 +85,7 @@ class PostTrainConfig:
     w_efficiency: float = field(default=RewardConfig.w_efficiency, metadata=_REWARD_FIELDS["w_efficiency"].metadata)
     collision_persists: bool = field(default=RewardConfig.collision_persists,
                                      metadata=_REWARD_FIELDS["collision_persists"].metadata)
+    at_fault: bool = field(default=RewardConfig.at_fault, metadata=_REWARD_FIELDS["at_fault"].metadata)
     w_headway: float = field(default=RewardConfig.w_headway, metadata=_REWARD_FIELDS["w_headway"].metadata)
     headway_s: float = field(default=RewardConfig.headway_s, metadata=_REWARD_FIELDS["headway_s"].metadata)
     s_max: float = field(default=RewardConfig.s_max, metadata=_REWARD_FIELDS["s_max"].metadata)

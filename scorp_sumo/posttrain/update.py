@@ -119,6 +119,18 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   1.8 points, AS +0.16 m/s after 30 iterations; its checkpoint one iteration earlier read CR +1.5 ± 1.6:
   from one iteration to the next CR moves by more than the differences measured here. On the 360 windows
   (seed 0): CR +1.1 ± 1.0, OR −11.2 ± 1.2 points, AS +0.08 m/s.
+- Whose contacts they are: of the pre-trained planner's 88 counted collisions on the 120 validation windows
+  (evaluation seed 0), 50 are with another CAV, 16 of those the rear-ended CAV's; SUMO's own driver taking
+  the CAVs over collides twice (CR 0.4 %). With per-CAV credit the CAV hit from behind is penalised too, and
+  its escaping candidates are the faster ones. `--at-fault` (RewardConfig.at_fault, nuPlan's rule) charges
+  only the agent at fault: on the 91 collision windows, seed 0, scored on the 360 held-out windows (seed 0),
+  CR +0.4 ± 0.8, OR −5.0 ± 0.8 points, AS +0.34 m/s; the same run without it CR +2.5 ± 0.7, OR −8.0 ± 1.0,
+  AS +0.22: paired between the two, at-fault CR −2.1 ± 0.7, OR +3.0 ± 0.8 points. On the 120 validation
+  windows the order is the other way round: pre-trained 88, without 95, at-fault 102 collisions of 480 CAVs
+  (scripts/collision_anatomy.py; head-on contacts with oncoming traffic 13 → 21 and 15, at higher speed).
+  With the gate and 200 pairs as well (seed 0, 360 windows): CR +0.8 ± 0.8, OR −6.7 ± 1.2 points, AS +0.07
+  (without --at-fault: CR +1.1, OR −11.2). The difference between two runs' checkpoints is within the spread
+  of one run's; no variant lowers CR.
 """
 
 from __future__ import annotations
