@@ -57,11 +57,10 @@ class RewardConfig:
         "help": "a collision ends the agent's drive: R_coll = -1 from its first overlap to the end of the horizon "
                 "(and, with safe_progress, no progress after it), as CR counts any contact; off: only the "
                 "steps of overlap are penalised"})
-
     at_fault: bool = field(default=False, metadata={
         "help": "R_coll charges an agent only for the contacts it is at fault for (nuPlan's rule: not when "
-                "stopped, nor when hit from behind), so a CAV rear-ended by another is not taught to speed up; "
-                "off: every contact, as CR counts them"})
+                "stopped, nor when hit from behind), so a CAV rear-ended by another is not taught to speed up "
+                "(the log's collision_rate counts those contacts only); off: every contact, as CR counts them"})
 
     def __post_init__(self) -> None:
         for name in ("w_collision", "w_offroad", "w_efficiency", "w_kinematics", "w_headway", "headway_s"):
