@@ -20,6 +20,7 @@ from scorp_sumo.evaluate.closed_loop import EpisodeTrace, closed_loop_config, dr
 from scorp_sumo.evaluate.scenarios import resolve_scenarios
 from scorp_sumo.metrics.contacts import contact_table, first_contacts
 from scorp_sumo.planner import Planner
+from scorp_sumo.planner.checkpoint import CheckpointError
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource
 from scorp_sumo.sim.env import stack_snapshots
 
@@ -33,16 +34,29 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=2)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
-    planner = Planner.from_checkpoint(args.planner)
-    config, contacts, agents = closed_loop_config(planner), [], 0
-    for i, scenario in enumerate(resolve_scenarios(args.scenarios)):
+    try:
+        planner = Planner.from_checkpoint(args.planner)
+        scenarios = resolve_scenarios(args.scenarios)
+    except (CheckpointError, OSError) as err:
+        raise SystemExit(f"collision_anatomy: {err}") from None
+    config, contacts, agents, failed = closed_loop_config(planner), [], 0, 0
+    for i, scenario in enumerate(scenarios):
         trace = EpisodeTrace()
-        with CoSim(ScenarioSource.open(scenario), config) as sim:
-            metrics = drive_episode(sim, args.driver, planner, args.seed * 1000 + i, trace=trace)
+        try:
+            with CoSim(ScenarioSource.open(scenario), config) as sim:
+                metrics = drive_episode(sim, args.driver, planner, args.seed * 1000 + i, trace=trace)
+        except Exception as err:  # a scenario that fails is named and counted, the others go on
+            reason = str(err).splitlines()[0] if str(err) else type(err).__name__
+            print(f"not scored: {reason}" if str(scenario) in reason else f"{scenario}: not scored: {reason}")
+            failed += 1
+            continue
         ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(trace.snapshots)
         contacts += first_contacts(ctrl, speed, valid, bg, bg_valid, metrics.first_collision)
         agents += int(metrics.counted.sum())
-    print(f"{args.driver} {args.planner}, seed {args.seed}:")
+    if failed == len(scenarios):
+        raise SystemExit(f"collision_anatomy: none of the {failed} scenarios could be scored")
+    print(f"{args.driver} {args.planner}, seed {args.seed}, {len(scenarios) - failed} episodes"
+          + (f" ({failed} not scored)" if failed else "") + ":")
     print(contact_table(contacts, agents))
 
 

@@ -80,6 +80,18 @@ def test_failed_start_names_sumos_real_reason(tmp_path: Path) -> None:
         sim.reset()
 
 
+def test_a_sumocfg_whose_net_file_is_missing_is_one_line_naming_both(tmp_path: Path) -> None:
+    cfg = tmp_path / "lost.sumocfg"
+    cfg.write_text('<configuration><input><net-file value="gone.net.xml"/></input></configuration>')
+    with pytest.raises(FileNotFoundError) as caught:
+        ScenarioSource.open(cfg)
+    message = str(caught.value)
+    assert "\n" not in message and str(cfg) in message and "gone.net.xml does not exist" in message
+    cfg.write_text('<configuration><input><route-files value="r.rou.xml"/></input></configuration>')
+    with pytest.raises(ValueError, match="names no net-file"):
+        ScenarioSource.open(cfg)
+
+
 def test_gui_only_options_are_left_out_with_a_note(tmp_path: Path) -> None:
     scenario = tmp_path / "mine"
     shutil.copytree(GRID, scenario)

@@ -79,6 +79,8 @@ class ScenarioSource:
         nets = [value for name, value in options if known.get(name, (name,))[0] == "net-file"]
         if not nets:
             raise ValueError(f"{path}: the .sumocfg names no net-file")
+        if not (path.parent / nets[0]).is_file():  # else the net reader's own error: 'unknown url type'
+            raise FileNotFoundError(f"{path}: its net-file {nets[0]} does not exist ({path.parent / nets[0]})")
         gui = [name for name, _ in options if name in _GUI_BUILD_ONLY or known.get(name, ("", ""))[1] == "gui_only"]
         if not gui:
             return cls(path, path.parent / nets[0])
