@@ -397,6 +397,10 @@ def test_at_fault_spares_the_agent_hit_from_behind_or_standing_and_charges_the_r
     assert not overlaps_any(boxes, valid, others, others_valid)[3].any()
     t = overlaps_at_fault(*(torch.as_tensor(x) for x in (boxes[None], speed, valid, others, others_valid)))
     assert t.shape == (1, 4, 2) and t.dtype == torch.bool  # tensors and leading dims, as overlaps_any
+    # No background at all (a scene SUMO has emptied), or no agents: the same shapes as overlaps_any.
+    alone = overlaps_at_fault(np.repeat(boxes[None], 3, 0), speed, valid, others[:0], others_valid[:0])  # (3, A, T)
+    assert alone.shape == (3, 4, 2) and alone[:, :, 0].tolist() == [[True, True, False, False]] * 3  # 0, 1 head-on
+    assert overlaps_at_fault(boxes[:0], speed[:0], valid[:0], others, others_valid).shape == (0, 2)
 
 
 def test_at_fault_reward_charges_the_follower_not_the_leader():
