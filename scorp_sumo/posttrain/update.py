@@ -125,7 +125,9 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   its escaping candidates are the faster ones. `--at-fault` (RewardConfig.at_fault, nuPlan's rule) charges
   only the agent at fault: on the 91 collision windows, seed 0, scored on the 360 held-out windows (seed 0),
   CR +0.4 ± 0.8, OR −5.0 ± 0.8 points, AS +0.34 m/s; the same run without it CR +2.5 ± 0.7, OR −8.0 ± 1.0,
-  AS +0.22: paired between the two, at-fault CR −2.1 ± 0.7, OR +3.0 ± 0.8 points. On the 120 validation
+  AS +0.22: paired between the two, at-fault CR −2.1 ± 0.7, OR +3.0 ± 0.8 points (4 of its 180 episodes,
+  the scenes without background agents, were skipped by a defect since fixed). Seed 1 (none skipped), 360
+  windows with evaluation seed 1: CR −0.3 ± 0.9, OR −4.8 ± 0.9 points, AS +0.28 m/s. On the 120 validation
   windows the order is the other way round: pre-trained 88, without 95, at-fault 102 collisions of 480 CAVs
   (scripts/collision_anatomy.py; head-on contacts with oncoming traffic 13 → 21 and 15, at higher speed).
   With the gate and 200 pairs as well (seed 0, 360 windows): CR +0.8 ± 0.8, OR −6.7 ± 1.2 points, AS +0.07
