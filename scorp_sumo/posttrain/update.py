@@ -133,6 +133,20 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   With the gate and 200 pairs as well (seed 0, 360 windows): CR +0.8 ± 0.8, OR −6.7 ± 1.2 points, AS +0.07
   (without --at-fault: CR +1.1, OR −11.2). The difference between two runs' checkpoints is within the spread
   of one run's; no variant lowers CR.
+- Without the progress term (`--w-efficiency 0 --at-fault`: R_ENV is −8 R_coll − R_offroad), the same 91 windows
+  and 30 iterations (19.0-21.8 min a run), seeds 0-2: the candidates' collision rate falls during training for
+  every seed (0.096 → 0.076, 0.094 → 0.081, 0.099 → 0.064, first against last 5 iterations; with progress 0.097 →
+  0.089 and 0.110 → 0.088). On the 360 held-out windows (evaluation seed 0): CR −0.8 ± 0.8, 0.0 ± 0.8, −0.2 ± 0.9
+  points (20.97 → 20.65 ± 0.39 %, mean ± std over the seeds), OR −9.5 ± 1.0, −11.7 ± 1.1, −10.8 ± 1.1 (45.83 →
+  35.19 ± 1.08 %), AS −0.45, −0.34, −0.33 m/s (7.79 → 7.41). On the 120 validation windows
+  (scripts/collision_anatomy.py, evaluation seed 0): 70, 85, 73 collisions of 480 CAVs against the pre-trained
+  planner's 88 (CR 18.3 → 15.8 ± 1.6 %), 36, 45, 34 of them with another CAV (50), head-on with oncoming traffic
+  14 for seed 0 (13). With progress every run got faster (AS +0.07 to +0.35 m/s on the 360) and CR did not fall
+  beyond its error there; without it the planner drives 5 % slower, leaves the road as seldom as the best variant
+  above (−11.2 points), and CR falls on the 120 for every seed but stays within a standard error on the 360. The
+  fast reward (`--reward fast --agreement-every 0`, with progress, 12 episodes an iteration, seed 0) rolls out 3.8
+  times as many episodes a second as SUMO branching (360 episodes in 764 s against 180 in 1439 s) and reads CR
+  +2.2 ± 0.8, OR −4.0 ± 0.9 points, AS +0.32 m/s on the 360.
 """
 
 from __future__ import annotations
