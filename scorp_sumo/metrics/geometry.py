@@ -70,7 +70,7 @@ def _merge_leading(x: Array, lead: tuple[int, ...], keep: int) -> Array:
     """x with its leading dims broadcast to ``lead`` and merged into one: (L, *its last ``keep`` dims)."""
     xp = namespace(x)
     tail = tuple(x.shape[x.ndim - keep:])
-    return xp.broadcast_to(x, (*lead, *tail)).reshape((-1, *tail))
+    return xp.broadcast_to(x, (*lead, *tail)).reshape((int(np.prod(lead)), *tail))  # not -1: tail may hold a 0
 
 
 def _bool_zeros(shape: tuple[int, ...], like: Array) -> Array:
@@ -194,8 +194,6 @@ def overlaps_at_fault(boxes: Array, speed: Array, valid: Array, others: Array, o
 
     def flags(lead: tuple[int, ...], hits: tuple[Array, ...], partners: Array, both: bool) -> Array:
         out = _bool_zeros((int(np.prod(lead)), n_a, steps), boxes)
-        if not len(hits[0]):  # no contact; merging an empty set of partners would not reshape
-            return out.reshape((*lead, n_a, steps))
         box_a, v_a = _merge_leading(boxes, lead, 3), _merge_leading(speed, lead, 2)  # (L, A, T, 5), (L, A, T)
         box_b = _merge_leading(partners, lead, 3)
         m, i, j, t = hits
