@@ -9,6 +9,8 @@ Training data (`scorp train --data`), --train-data:
   SUMO run) on the netgenerate networks that scripts/make_checkpoint.py pre-trained on. They are episodes
   as the held-out ones are: a recorded window, the SDC and its 3 nearest vehicles as CAVs, background
   driven along the log.
+- mined: of those generated windows, the ones where a CAV collided when the pre-trained planner drove each
+  once (evaluation seed --mine-seed), listed in OUT/mined.txt: hard-example mining.
 - bundled: the six `networks/sumo/*/*.sumocfg` scenarios (SUMO's random flows and routes, seeded per
   episode; the 4 vehicles nearest the network centre as CAVs).
 Held-out: the windows that scripts/make_checkpoint.py generated on its held-out networks (netgenerate +
@@ -18,15 +20,17 @@ generated afresh on those networks (OUT/held_out_windows, `scorp generate` with 
 held-out network is a training one.
 Every training run is a `scorp train` command line, printed before it runs (a finished run is reused).
 Closed loop: the planner drives the CAVs for 8 s, one plan per second; for each seed s the pre-trained
-and seed s's post-trained checkpoint drive the same --episodes held-out episodes with evaluation seed s;
-CR / OR / AS / ADE are the episode means of each, and the table gives mean ± std over the seeds (the
-same on --train-episodes training episodes, as many by default, to see whether the objective moves the
-metrics). Beside it, the paired difference post − pre on the same episodes: per seed its mean ± standard
-error over the episodes, and over all seeds' episodes together (a 1-2 point CR difference on 60 episodes
-is within that error). The training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's
-16 at 1e-5 hardly moves the policy in a CPU budget, and 1e-4 moves it too far for some seeds), a contact
-costing the rest of the reward horizon and per-CAV credit (the best of the variants measured in
-scorp_sumo/posttrain/update.py).
+and seed s's post-trained checkpoint drive the same --episodes held-out episodes with evaluation seed s
+(with --eval-seeds E...: with each of those, the episodes of all pooled); CR / OR / AS / ADE are the
+episode means of each, and the table gives mean ± std over the seeds (the same on --train-episodes
+training episodes, as many by default, to see whether the objective moves the metrics). Beside it, the
+paired difference post − pre on the same episodes: per seed its mean ± standard error over the episodes,
+and over all seeds' episodes together (a 1-2 point CR difference on 60 episodes is within that error).
+Every episode's scores are kept in OUT/closed_loop.json (by checkpoint digest, scenario names and seed): a
+rerun, or one that was interrupted, drives each only once. The training runs use 480 pairs per update
+step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the policy in a CPU budget, and 1e-4 moves
+it too far for some seeds), a contact costing the rest of the reward horizon and per-CAV credit (the best
+of the variants measured in scorp_sumo/posttrain/update.py).
 --best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
 (what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
@@ -38,6 +42,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import hashlib
 import json
 import shlex
 import subprocess
@@ -76,7 +81,20 @@ def training_data(args: argparse.Namespace, split: dict) -> tuple[list[Path], li
     if not out.is_dir():  # written atomically: a folder there is complete
         config = GenerateConfig(windows=args.train_windows, windows_per_run=2, seed=2000, workers=2)
         write_atomically(out, lambda tmp: generate(networks, tmp, config))
-    return [out], sorted(p for p in out.iterdir() if p.is_dir()), networks
+    windows = sorted(p for p in out.iterdir() if p.is_dir())
+    if args.train_data == "generated":
+        return [out], windows, networks
+    rows = scored(args, args.init, windows, args.mine_seed)
+    hard = [w.resolve() for w, r in zip(windows, rows, strict=True) if r["CR"] > 0]
+    if not hard:
+        sys.exit(f"{out}: the pre-trained planner collided in none of the {len(windows)} windows; nothing to mine")
+    listed = args.out / "mined.txt"
+    tmp = listed.with_suffix(".txt.tmp")
+    tmp.write_text(f"# {len(hard)} of {len(windows)} windows where {args.init} collided, evaluation seed "
+                   f"{args.mine_seed}\n" + "".join(f"{w}\n" for w in hard))
+    tmp.replace(listed)
+    print(f"mined: {len(hard)} of {len(windows)} training windows with a collision -> {listed}")
+    return [listed], hard, networks
 
 
 def train(out: Path, seed: int, iterations: int, init: Path, data: list[Path], extra: list[str]) -> Path:
@@ -95,6 +113,26 @@ def train(out: Path, seed: int, iterations: int, init: Path, data: list[Path], e
 def log_rows(run: Path) -> list[dict[str, float]]:
     with (run / "log.csv").open() as f:
         return [{k: float(v) if k != "alarm" else v for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], seed: int,
+           candidates: int = 0) -> list[dict[str, float]]:
+    """`closed_loop` rows (`best_of` with ``candidates`` > 0), kept in OUT/closed_loop.json under the checkpoint's
+    digest, the scenarios' names and the seed, written after each: every (checkpoint, episodes) is driven once."""
+    cache_file = args.out / "closed_loop.json"
+    cache = json.loads(cache_file.read_text()) if cache_file.is_file() else {}
+    names = hashlib.sha256("\n".join(p.name for p in scenarios).encode()).hexdigest()[:16]
+    key = f"{hashlib.sha256(checkpoint.read_bytes()).hexdigest()[:16]}|{names}|{seed}|{candidates}"
+    if key not in cache:
+        tick = time.perf_counter()
+        cache[key] = best_of(checkpoint, scenarios, seed, candidates) if candidates else \
+            closed_loop(checkpoint, scenarios, seed)
+        args.out.mkdir(parents=True, exist_ok=True)
+        write_json(cache_file.with_suffix(".json.tmp"), cache)
+        cache_file.with_suffix(".json.tmp").replace(cache_file)
+        print(f"  {checkpoint}{f', best of {candidates}' if candidates else ''}: {len(scenarios)} episodes, "
+              f"evaluation seed {seed} ({time.perf_counter() - tick:.0f} s)", flush=True)
+    return cache[key]
 
 
 def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str, float]]:
@@ -143,22 +181,25 @@ def experiment(args: argparse.Namespace, data: list[Path], trained_on: list[Path
               + f" | first half {np.mean(rewards[:half]):.3f}, second half {np.mean(rewards[half:]):.3f}, "
                 f"slope {slope:+.4f} per iteration")
         results["seeds"][s] = {"reward_mean": rewards, "slope": slope}
-    for where, scenarios in (("held-out", held), ("training", spread(trained_on, args.train_episodes or len(held)))):
+    train_episodes = len(held) if args.train_episodes is None else args.train_episodes
+    sets = [("held-out", held)] + ([("training", spread(trained_on, train_episodes))] if train_episodes else [])
+    for where, scenarios in sets:
         per_seed: dict[str, list] = {"pre-trained": [], "post-trained": []}
         best = f"pre-trained, best of {args.best_of}"
         if args.best_of and where == "held-out":
             per_seed[best] = []
         for s, last in runs.items():
+            eval_seeds = args.eval_seeds or [s]
             for name in per_seed:
-                tick = time.perf_counter()
-                rows = (best_of(args.init, scenarios, s, args.best_of) if name == best else
-                        closed_loop(last if name == "post-trained" else args.init, scenarios, s))
+                rows = [r for e in eval_seeds for r in
+                        scored(args, last if name == "post-trained" else args.init, scenarios, e,
+                               args.best_of if name == best else 0)]
                 agg = aggregate(rows)
                 per_seed[name].append({k: agg[k][0] for k in METRICS})
                 results["seeds"][s][f"{name}, {where}"] = rows
-                print(f"  seed {s}, {name}: {len(rows)} {where} episodes ({time.perf_counter() - tick:.0f} s): "
+                print(f"  seed {s}, {name}: {len(rows)} {where} episodes (evaluation seeds {eval_seeds}): "
                       f"{format_aggregate({k: agg[k] for k in METRICS})}", flush=True)
-        print(f"closed loop on {len(scenarios)} {where} episodes, mean ± std over seeds {args.seeds}:")
+        print(f"closed loop on {len(scenarios)} {where} scenarios, mean ± std over seeds {args.seeds}:")
         for name, rows in per_seed.items():
             agg = aggregate(rows)
             results[f"{name}, {where}"] = {k: list(agg[k]) for k in METRICS}
@@ -235,11 +276,15 @@ def main() -> None:
                         help="score on N windows generated afresh on the held-out networks instead (--episodes "
                              "is then N; 0: make_checkpoint's held-out windows)")
     parser.add_argument("--held-out-seed", type=int, default=6000, help="generate seed of --held-out-windows")
-    parser.add_argument("--train-episodes", type=int, default=0,
-                        help="training closed-loop episodes per seed (0: as many as held-out)")
-    parser.add_argument("--train-data", choices=("generated", "bundled"), default="generated",
+    parser.add_argument("--train-episodes", type=int, default=None,
+                        help="training closed-loop episodes per seed (default: as many as held-out; 0: none)")
+    parser.add_argument("--eval-seeds", type=int, nargs="+", default=None, metavar="E",
+                        help="drive every checkpoint with each of these evaluation seeds (default: seed s's "
+                             "checkpoint and the pre-trained one with evaluation seed s)")
+    parser.add_argument("--train-data", choices=("generated", "mined", "bundled"), default="generated",
                         help="what post-training runs on (see above)")
     parser.add_argument("--train-windows", type=int, default=48, help="generated training windows")
+    parser.add_argument("--mine-seed", type=int, default=0, help="evaluation seed of --train-data mined")
     parser.add_argument("--best-of", type=int, default=0, metavar="G",
                         help="also drive the held-out episodes with the pre-trained planner's best of G samples "
                              "by SUMO-branch R_ENV, what the rollouts execute (0: not)")
@@ -253,7 +298,7 @@ def main() -> None:
     if args.best_of < 0:
         parser.error(f"--best-of must be >= 0, got {args.best_of}")
     for name in ("held_out_windows", "train_episodes"):
-        if getattr(args, name) < 0:
+        if (getattr(args, name) or 0) < 0:
             parser.error(f"--{name.replace('_', '-')} must be >= 0, got {getattr(args, name)}")
     torch.set_num_threads(2)
     split_file = args.work / "split.json"

@@ -60,3 +60,23 @@ def test_posttrain_experiment_pairs_post_and_pre_on_the_same_episodes() -> None:
     assert diff["ADE"] == pytest.approx((0.0, 1.0))  # the NaN episode left out: -1, +1 (std sqrt(2), n = 2)
     with pytest.raises(ValueError):  # not the same episodes
         module.paired_difference(post[:2], pre)
+
+
+def test_posttrain_experiment_drives_each_checkpoint_and_seed_once(four_way_bundle: Path, tmp_path: Path) -> None:
+    import argparse
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("posttrain_experiment", ROOT / "scripts/posttrain_experiment.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    args, checkpoint = argparse.Namespace(out=tmp_path), ROOT / "networks/checkpoints/small.pt"
+    rows = module.scored(args, checkpoint, [four_way_bundle], 0)
+    cache_file = tmp_path / "closed_loop.json"
+    cache = json.loads(cache_file.read_text())
+    assert list(cache.values()) == [rows] and set(rows[0]) >= {"CR", "OR", "AS", "ADE"}
+    key = next(iter(cache))
+    cache[key][0]["CR"] = -1.0  # a marker only a read of the cache returns
+    cache_file.write_text(json.dumps(cache))
+    assert module.scored(args, checkpoint, [four_way_bundle], 0)[0]["CR"] == -1.0
+    module.scored(args, checkpoint, [four_way_bundle], 1)  # another seed: driven, kept beside the first
+    assert len(json.loads(cache_file.read_text())) == 2

@@ -138,12 +138,17 @@ a recorded window, the SDC and its 3 nearest vehicles as CAVs):
   every seed (0.096 → 0.076, 0.094 → 0.081, 0.099 → 0.064, first against last 5 iterations; with progress 0.097 →
   0.089 and 0.110 → 0.088). On the 360 held-out windows (evaluation seed 0): CR −0.8 ± 0.8, 0.0 ± 0.8, −0.2 ± 0.9
   points (20.97 → 20.65 ± 0.39 %, mean ± std over the seeds), OR −9.5 ± 1.0, −11.7 ± 1.1, −10.8 ± 1.1 (45.83 →
-  35.19 ± 1.08 %), AS −0.45, −0.34, −0.33 m/s (7.79 → 7.41). On the 120 validation windows
+  35.19 ± 1.08 %), AS −0.45, −0.34, −0.33 m/s (7.79 → 7.41); evaluation seed 1: CR −2.4 ± 0.9, −1.6 ± 0.9, −1.9 ±
+  0.9 (22.43 → 20.44 ± 0.42 %); seed 2: CR −1.5 ± 0.8, −1.3 ± 0.9, −1.7 ± 0.9 (20.35 → 18.87 ± 0.21 %). All three
+  pooled (1080 episodes a checkpoint, `scripts/posttrain_experiment.py --train-data mined --eval-seeds 0 1 2`,
+  README): CR 21.25 → 19.98 ± 0.31 %, paired −1.57 ± 0.48, −0.95 ± 0.49, −1.27 ± 0.52 points; OR 45.69 → 35.49 ±
+  1.07 %; AS 7.76 → 7.38 m/s. On the 120 validation windows
   (scripts/collision_anatomy.py, evaluation seed 0): 70, 85, 73 collisions of 480 CAVs against the pre-trained
   planner's 88 (CR 18.3 → 15.8 ± 1.6 %), 36, 45, 34 of them with another CAV (50), head-on with oncoming traffic
   14 for seed 0 (13). With progress every run got faster (AS +0.07 to +0.35 m/s on the 360) and CR did not fall
   beyond its error there; without it the planner drives 5 % slower, leaves the road as seldom as the best variant
-  above (−11.2 points), and CR falls on the 120 for every seed but stays within a standard error on the 360. The
+  above (−11.2 points), and CR falls for every seed, on the 120 and on the 360 (there by 2-3 standard errors over
+  the three evaluation seeds). The
   fast reward (`--reward fast --agreement-every 0`, with progress, 12 episodes an iteration, seed 0) rolls out 3.8
   times as many episodes a second as SUMO branching (360 episodes in 764 s against 180 in 1439 s) and reads CR
   +2.2 ± 0.8, OR −4.0 ± 0.9 points, AS +0.32 m/s on the 360.
