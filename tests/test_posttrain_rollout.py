@@ -286,3 +286,35 @@ def test_scorp_train_gives_the_same_run_with_two_worker_processes(bundle: Path, 
         torch.testing.assert_close(a["model"][k], b["model"][k], atol=1e-6, rtol=1e-5)
     logs = [next(csv.DictReader((tmp_path / run / "log.csv").open())) for run in ("one", "two")]
     assert logs[0]["env_steps"] == logs[1]["env_steps"] and logs[0]["reward_mean"] == logs[1]["reward_mean"]
+
+
+def test_scorp_train_killed_mid_run_resumes_to_the_uninterrupted_run(bundle: Path, tmp_path: Path) -> None:
+    import os
+    import subprocess
+    import sys
+    import time
+
+    common = [sys.executable, "-m", "scorp_sumo.cli", "train", "--data", str(bundle), "--iterations", "3",
+              "--episodes", "1", "--episode-seconds", "2", "--candidates", "3", "--horizon-steps", "20",
+              "--batch-size", "16", "--lr", "1e-4", "--gate", "none"]
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    subprocess.run([*common, "--out", str(tmp_path / "straight")], check=True, env=env, capture_output=True)
+    run = tmp_path / "killed"
+    victim = subprocess.Popen([*common, "--out", str(run)], env=env, stdout=subprocess.DEVNULL,
+                              stderr=subprocess.DEVNULL)
+    while not (run / "last.pt").is_file() and victim.poll() is None:  # killed once its first checkpoint is down
+        time.sleep(0.02)
+    victim.kill()
+    assert victim.wait() == -9, "the run finished before it could be killed"
+    assert torch.load(run / "last.pt", weights_only=True)["iteration"] < 3
+    subprocess.run([*common, "--out", str(run), "--resume"], check=True, env=env, capture_output=True)
+    a = torch.load(tmp_path / "straight" / "last.pt", weights_only=True)
+    b = torch.load(run / "last.pt", weights_only=True)
+    assert a["iteration"] == b["iteration"] == 3
+    assert all(torch.equal(a["model"][k], b["model"][k]) for k in a["model"])
+    assert all(torch.equal(a["optimizer"]["state"][i]["exp_avg"], b["optimizer"]["state"][i]["exp_avg"])
+               for i in a["optimizer"]["state"])
+    logs = [[{k: v for k, v in row.items() if not k.startswith("seconds")}
+             for row in csv.DictReader((folder / "log.csv").open())] for folder in (tmp_path / "straight", run)]
+    assert logs[0] == logs[1] and len(logs[0]) == 3
+    assert sorted(p.name for p in run.iterdir()) == sorted(p.name for p in (tmp_path / "straight").iterdir())
