@@ -56,6 +56,7 @@ import torch
 
 from converters.bundle_format import write_atomically, write_json
 from scorp_sumo.evaluate import closed_loop_config, closed_loop_episode, score_episode
+from scorp_sumo.evaluate.run import file_digest
 from scorp_sumo.metrics import aggregate, format_aggregate
 from scorp_sumo.planner import Planner
 from scorp_sumo.posttrain.rollout import rollout_step
@@ -122,17 +123,23 @@ def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], se
     cache_file = args.out / "closed_loop.json"
     cache = json.loads(cache_file.read_text()) if cache_file.is_file() else {}
     names = hashlib.sha256("\n".join(p.name for p in scenarios).encode()).hexdigest()[:16]
-    key = f"{hashlib.sha256(checkpoint.read_bytes()).hexdigest()[:16]}|{names}|{seed}|{candidates}"
+    key = f"{file_digest(checkpoint)}|{names}|{seed}|{candidates}"
     if key not in cache:
         tick = time.perf_counter()
         cache[key] = best_of(checkpoint, scenarios, seed, candidates) if candidates else \
             closed_loop(checkpoint, scenarios, seed)
         args.out.mkdir(parents=True, exist_ok=True)
-        write_json(cache_file.with_suffix(".json.tmp"), cache)
-        cache_file.with_suffix(".json.tmp").replace(cache_file)
+        write_json_replacing(cache_file, cache)
         print(f"  {checkpoint}{f', best of {candidates}' if candidates else ''}: {len(scenarios)} episodes, "
               f"evaluation seed {seed} ({time.perf_counter() - tick:.0f} s)", flush=True)
     return cache[key]
+
+
+def write_json_replacing(path: Path, data: object) -> None:
+    """``data`` to ``path`` through a temporary sibling and a rename: a reader never sees half a file."""
+    tmp = path.with_name(path.name + ".tmp")
+    write_json(tmp, data)
+    tmp.replace(path)
 
 
 def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str, float]]:
@@ -308,8 +315,7 @@ def main() -> None:
     data, trained_on, networks = training_data(args, split)
     network_split(networks, [ROOT / r["sumocfg"] for r in split["held_out"]])  # raises if a network is shared
     if args.ablation:
-        write_json(args.out / "ablation.json.tmp", ablation(args, data))
-        (args.out / "ablation.json.tmp").replace(args.out / "ablation.json")
+        write_json_replacing(args.out / "ablation.json", ablation(args, data))
         return
     held = (fresh_held_out(args, split) if args.held_out_windows else
             spread([args.work / "held_out" / n for n in split["held_out_bundles"]], args.episodes))
@@ -317,8 +323,7 @@ def main() -> None:
           f"{len(held)} windows of {len({h.name.split('-')[0] for h in held})} networks disjoint from them by "
           "network digest")
     results = experiment(args, data, trained_on, held)
-    write_json(args.out / "experiment.json.tmp", results)
-    (args.out / "experiment.json.tmp").replace(args.out / "experiment.json")
+    write_json_replacing(args.out / "experiment.json", results)
 
 
 if __name__ == "__main__":

@@ -42,13 +42,19 @@ def test_paper_script_runs_its_pipeline(script: str, rows: list[str], tmp_path: 
         assert f"| {name} |" in done.stdout
 
 
-def test_posttrain_experiment_pairs_post_and_pre_on_the_same_episodes() -> None:
+def _posttrain_experiment():
     import importlib.util
-    import math
 
     spec = importlib.util.spec_from_file_location("posttrain_experiment", ROOT / "scripts/posttrain_experiment.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
+    return module
+
+
+def test_posttrain_experiment_pairs_post_and_pre_on_the_same_episodes() -> None:
+    import math
+
+    module = _posttrain_experiment()
     pre = [{"CR": 25.0, "OR": 50.0, "AS": 8.0, "ADE": 2.0}, {"CR": 0.0, "OR": 25.0, "AS": 9.0, "ADE": math.nan},
            {"CR": 50.0, "OR": 0.0, "AS": 7.0, "ADE": 3.0}]
     post = [{"CR": 0.0, "OR": 25.0, "AS": 8.5, "ADE": 1.0}, {"CR": 0.0, "OR": 25.0, "AS": 9.5, "ADE": 1.0},
@@ -64,11 +70,8 @@ def test_posttrain_experiment_pairs_post_and_pre_on_the_same_episodes() -> None:
 
 def test_posttrain_experiment_drives_each_checkpoint_and_seed_once(four_way_bundle: Path, tmp_path: Path) -> None:
     import argparse
-    import importlib.util
 
-    spec = importlib.util.spec_from_file_location("posttrain_experiment", ROOT / "scripts/posttrain_experiment.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = _posttrain_experiment()
     args, checkpoint = argparse.Namespace(out=tmp_path), ROOT / "networks/checkpoints/small.pt"
     rows = module.scored(args, checkpoint, [four_way_bundle], 0)
     cache_file = tmp_path / "closed_loop.json"

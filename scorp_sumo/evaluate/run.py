@@ -113,7 +113,8 @@ def _plain(value: Any) -> Any:
     return None if isinstance(value, float) and value != value else value
 
 
-def _digest(path: Path) -> str:
+def file_digest(path: Path) -> str:
+    """The first 16 hex digits of the file's SHA-256 (a checkpoint's identity in config.json and caches)."""
     return hashlib.sha256(path.read_bytes()).hexdigest()[:16]
 
 
@@ -207,7 +208,7 @@ def evaluate(config: EvaluateConfig, sim: SimConfig = SimConfig(), progress: boo
     run_config = {
         "evaluate": dataclasses.asdict(config), "sim": dataclasses.asdict(sim),
         "scenarios": [str(s) for s in scenarios],
-        "checkpoints": {spec: {"sha256": _digest(Path(spec)), "preset": p.config.name}
+        "checkpoints": {spec: {"sha256": file_digest(Path(spec)), "preset": p.config.name}
                         for spec, p in checkpoints.items()},
         "versions": {"scorp_sumo": __version__, "torch": torch.__version__},
         "command": "scorp evaluate " + " ".join(
