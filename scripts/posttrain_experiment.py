@@ -121,7 +121,12 @@ def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], se
     """`closed_loop` rows (`best_of` with ``candidates`` > 0), kept in OUT/closed_loop.json under the checkpoint's
     digest, the scenarios' names and the seed, written after each: every (checkpoint, episodes) is driven once."""
     cache_file = args.out / "closed_loop.json"
-    cache = json.loads(cache_file.read_text()) if cache_file.is_file() else {}
+    try:
+        cache = json.loads(cache_file.read_text()) if cache_file.is_file() else {}
+    except ValueError as err:
+        sys.exit(f"{cache_file}: not a score cache ({err}); remove it to score afresh")
+    if not checkpoint.is_file():
+        sys.exit(f"{checkpoint}: no such checkpoint")
     names = hashlib.sha256("\n".join(p.name for p in scenarios).encode()).hexdigest()[:16]
     key = f"{file_digest(checkpoint)}|{names}|{seed}|{candidates}"
     if key not in cache:

@@ -83,3 +83,8 @@ def test_posttrain_experiment_drives_each_checkpoint_and_seed_once(four_way_bund
     assert module.scored(args, checkpoint, [four_way_bundle], 0)[0]["CR"] == -1.0
     module.scored(args, checkpoint, [four_way_bundle], 1)  # another seed: driven, kept beside the first
     assert len(json.loads(cache_file.read_text())) == 2
+    cache_file.write_text("{broken")  # a cache cut short: a one-line error naming it, not a traceback
+    with pytest.raises(SystemExit, match=r"closed_loop\.json: not a score cache"):
+        module.scored(args, checkpoint, [four_way_bundle], 0)
+    with pytest.raises(SystemExit, match=r"no-such\.pt: no such checkpoint"):
+        module.scored(argparse.Namespace(out=tmp_path / "other"), tmp_path / "no-such.pt", [four_way_bundle], 0)
