@@ -10,6 +10,11 @@ printed with 1 and with 2 threads. Then the post-training likelihood call: peak 
 growth in a fresh process, planning's own peak left out) of log-likelihood + backward for a mini-batch of
 B = 16 sampled (candidate, denoising step) pairs of the paper preset, against all G × K transitions.
 
+The bound asks every matmul to run at the large matmul's rate, which small shapes cannot: the "matmul floor"
+is the sum, over the plan's matmuls (recorded with their shapes), of each one timed alone at its shape, hot
+in cache, through the fastest kernel torch has for it (MKL, oneDNN; bmm for batched ones). floor/bound is
+what this CPU's libraries lose to the shapes alone; measured/floor what the rest of the plan costs.
+
 With --compile, each preset is timed again through `Planner.compile_sampling` (torch.compile of the
 sampling denoiser; its first, compiling call is left out of the timing) against the same bound.
 
@@ -23,11 +28,14 @@ import math
 import subprocess
 import sys
 import time
+from collections import Counter
 
 import torch
+from torch.utils._python_dispatch import TorchDispatchMode
 from torch.utils.flop_counter import FlopCounterMode, register_flop_formula
 
 from scorp_sumo.planner import Planner, get_preset
+from scorp_sumo.planner.model import onednn_faster
 from scorp_sumo.scene import SceneContext
 from scorp_sumo.train.pretrain import fit_normalizer, pretrain_loss
 from scorp_sumo.train.synthetic import SyntheticSceneDataset
@@ -35,8 +43,8 @@ from scorp_sumo.train.synthetic import SyntheticSceneDataset
 
 def matmul_rates(n: int = 2048, repeats: int = 5) -> dict[str, float]:
     """FLOP/s of an n x n float32 matmul through each CPU kernel library torch has: MKL (``a @ b``, torch's
-    default) and oneDNN (the planner's linear layers, `scorp_sumo.planner.model.Linear`). On AMD CPUs they
-    differ ~2x; the bound takes the faster, which is what the hardware can do."""
+    default) and oneDNN (`scorp_sumo.planner.model.Linear` takes the faster, `onednn_faster`). Between CPUs
+    either may win, by up to ~2x; the bound takes the faster, which is what the hardware can do."""
     a, b, zero = torch.randn(n, n), torch.randn(n, n), torch.zeros(n)
     kernels = {"mkl": lambda: a @ b}
     if torch.backends.mkldnn.is_available():
@@ -76,6 +84,67 @@ def flops(fn) -> int:
     with counter:
         fn()
     return counter.get_total_flops()
+
+
+class MatmulShapes(TorchDispatchMode):
+    """Counts the matmuls that run under it by shape: shapes[(batch, m, k, n)] (batch 1 for a 2-D one)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.shapes: Counter[tuple[int, int, int, int]] = Counter()
+
+    def __torch_dispatch__(self, func, types, args=(), kwargs=None):
+        aten = torch.ops.aten
+        if func in (aten.mm.default, aten.addmm.default):
+            a, b = args[-2:]
+            self.shapes[(1, *a.shape, b.shape[1])] += 1
+        elif func is aten.bmm.default:
+            a, b = args
+            self.shapes[(*a.shape, b.shape[2])] += 1
+        elif func is torch.ops.mkldnn._linear_pointwise.default:
+            x, weight = args[:2]
+            self.shapes[(1, math.prod(x.shape[:-1]), x.shape[-1], weight.shape[0])] += 1
+        return func(*args, **(kwargs or {}))
+
+
+def best_seconds(fn, rounds: int = 3, round_seconds: float = 0.005) -> float:
+    """Best per-call time over ``rounds`` rounds of enough calls to fill ``round_seconds``, after a warm-up."""
+    fn()
+    calls = 1
+    while timed_calls(fn, calls) < round_seconds:
+        calls *= 2
+    return min(timed_calls(fn, calls) for _ in range(rounds)) / calls
+
+
+def timed_calls(fn, calls: int) -> float:
+    start = time.perf_counter()
+    for _ in range(calls):
+        fn()
+    return time.perf_counter() - start
+
+
+def alone_seconds(batch: int, m: int, k: int, n: int) -> float:
+    """One matmul of this shape, timed alone and hot in cache through the fastest of torch's CPU kernels."""
+    if batch > 1:
+        a, b = torch.randn(batch, m, k), torch.randn(batch, k, n)
+        b_transposed = b.transpose(1, 2).contiguous().transpose(1, 2)
+        kernels = [lambda: torch.bmm(a, b), lambda: torch.bmm(a, b_transposed)]
+    else:
+        a, weight, bias = torch.randn(m, k), torch.randn(n, k), torch.zeros(n)
+        b = weight.t().contiguous()
+        kernels = [lambda: torch.addmm(bias, a, weight.t()), lambda: torch.mm(a, b)]
+        if torch.backends.mkldnn.is_available():
+            kernels.append(lambda: torch.ops.mkldnn._linear_pointwise(a, weight, bias, "none", [], ""))
+    return min(best_seconds(kernel) for kernel in kernels)
+
+
+def matmul_floor(fn) -> tuple[float, int]:
+    """(seconds, count) of the matmuls ``fn`` runs, each timed alone at its shape (`alone_seconds`)."""
+    recorder = MatmulShapes()
+    with recorder, torch.no_grad():
+        fn()
+    seconds = sum(count * alone_seconds(*shape) for shape, count in recorder.shapes.items())
+    return seconds, sum(recorder.shapes.values())
 
 
 def full_scene(cfg) -> SceneContext:
@@ -152,7 +221,9 @@ def run(args: argparse.Namespace) -> None:
     """Every bound uses the matmul rate measured just before its timing: on a shared machine the rate moves
     by tens of percent within minutes."""
     torch.manual_seed(0)
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads")
+    library = "oneDNN" if onednn_faster() else "MKL"  # measured before any FLOPs are counted
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads; linear layers through {library} "
+          "(model.onednn_faster)")
     for name in args.presets:
         cfg = get_preset(name)
         planner = Planner(cfg).eval()
@@ -164,10 +235,15 @@ def run(args: argparse.Namespace) -> None:
         work = flops(plan)
         rate, rates = matmul_rate()
         seconds = timed(plan, repeats)
+        floor, matmuls = matmul_floor(plan)
+        rate_after, _ = matmul_rate()
+        rate = max(rate, rate_after)  # the rate moves: the faster reading gives the stricter bound
         bound = work / rate
         print(f"{name}: plan B=1 G={args.candidates} A={cfg.num_agents} T_p={cfg.plan_steps} K={cfg.diffusion_steps}: "
-              f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP at {rate / 1e9:.1f} GFLOP/s ({rates}) -> matmul "
-              f"bound {bound * 1e3:.0f} ms, measured/bound {seconds / bound:.2f}")
+              f"{seconds * 1e3:.0f} ms, {work / 1e9:.2f} GFLOP at {rate / 1e9:.1f} GFLOP/s ({rates}, then "
+              f"{rate_after / 1e9:.0f}) -> matmul bound {bound * 1e3:.0f} ms, measured/bound {seconds / bound:.2f}")
+        print(f"{name}: its {matmuls} matmuls each timed alone at its shape: floor {floor * 1e3:.0f} ms = "
+              f"{floor / bound:.2f}x the bound; measured/floor {seconds / floor:.2f}")
         if args.compile:
             planner.compile_sampling()
             tick = time.perf_counter()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 from pathlib import Path
 
 import pytest
@@ -26,6 +27,12 @@ pytestmark = pytest.mark.usefixtures("one_thread")
 @pytest.fixture(scope="module")
 def context():
     return SyntheticSceneDataset(TINY, 2, 1, seed=3)[0]
+
+
+def through_onednn(monkeypatch, onednn: bool) -> None:
+    """Every linear layer through oneDNN, whatever its size and whichever library is faster here, or none."""
+    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0 if onednn else 1 << 62)
+    monkeypatch.setattr(model_module, "ONEDNN_FASTER", onednn)
 
 
 def perturbed(config: PlannerConfig = TINY) -> Planner:
@@ -288,10 +295,10 @@ def test_onednn_linear_layers_plan_as_torchs_own(context, monkeypatch) -> None:
     # Without autograd the planner's linear layers (and an MLP's GELU) run as oneDNN calls above a size;
     # with every layer forced through oneDNN the plans and likelihoods must be those of plain torch.
     planner = perturbed()
-    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 1 << 62)
+    through_onednn(monkeypatch, False)
     plain = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
     calls = []
-    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0)
+    through_onednn(monkeypatch, True)
     original = torch.ops.mkldnn._linear_pointwise
     monkeypatch.setattr(torch.ops.mkldnn, "_linear_pointwise", lambda *a: calls.append(a[3]) or original(*a))
     fused = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
@@ -307,24 +314,26 @@ def test_onednn_linear_layers_give_torchs_gradients(context, monkeypatch) -> Non
     out = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
     candidate, position = torch.tensor([[0, 2, 1, 2]]).expand(2, -1), torch.tensor([[0, 7, 19, 3]]).expand(2, -1)
 
-    def gradients(threshold: int) -> list[torch.Tensor]:
-        monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", threshold)
+    def gradients(onednn: bool) -> list[torch.Tensor]:
+        through_onednn(monkeypatch, onednn)
         planner.zero_grad()
         agents = context.agent_valid & context.agent_controlled
         planner.transition_log_prob(context, out.chain, candidate, position, agents).sum().backward()
         return [p.grad.clone() for p in planner.parameters()]
 
-    plain, fused = gradients(1 << 62), gradients(0)
+    plain, fused = gradients(False), gradients(True)
     assert sum(bool(g.abs().max() > 0) for g in plain) > len(plain) // 2
     for a, b in zip(plain, fused, strict=True):
         torch.testing.assert_close(b, a, atol=1e-4, rtol=1e-3)
 
 
-def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context, monkeypatch) -> None:
+@pytest.mark.parametrize("onednn", [False, True])
+def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context, monkeypatch, onednn: bool) -> None:
     # torch.compile'd sampling (Planner.compile_sampling) must give the eager plans, and keep doing so after
     # the weights change in place (an optimiser step): they are inputs of the compiled graph, not constants.
-    # Every linear layer at a size that takes oneDNN in eager (which the compiled graph must not take).
-    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0)
+    # Every linear layer through oneDNN (the compiled graph calls it as the opaque scorp_sumo::onednn_linear),
+    # or none.
+    through_onednn(monkeypatch, onednn)
     eager, compiled = perturbed(), perturbed().compile_sampling()
     for _ in range(2):
         a = eager.plan(context, 3, torch.Generator().manual_seed(5), return_chain=True)
@@ -337,6 +346,42 @@ def test_compiled_planning_plans_as_eager_and_follows_weight_updates(context, mo
                 p.add_(noise)
                 q.add_(noise)
     assert (a.states - perturbed().plan(context, 3, torch.Generator().manual_seed(5)).states).abs().max() > 1e-3
+    with torch.profiler.profile() as profile:
+        compiled.plan(context, 3, torch.Generator().manual_seed(5))
+    ops = {event.key for event in profile.key_averages()}
+    assert ("scorp_sumo::onednn_linear" in ops) == onednn
+    assert ("mkldnn::_linear_pointwise" in ops) == onednn
+
+
+@pytest.mark.parametrize("onednn", [False, True])
+def test_compiled_denoiser_breaks_its_graph_only_for_the_distinct_steps(context, monkeypatch, onednn: bool) -> None:
+    # One graph break per denoising call (torch.unique of the steps, data-dependent) is all torch.compile
+    # may meet: a break in every linear layer (torch.backends queried there once did) leaves most of the
+    # network eager and, past dynamo's recompile limit, failed to compile the paper preset at all.
+    through_onednn(monkeypatch, onednn)
+    planner = perturbed().eval()
+    enc = planner.model.encode(context.trimmed(), every_step=True)
+    kept = enc.agent_embed.shape[2]
+    noisy = torch.randn(context.agent_valid.shape[0], 3, kept, planner.config.plan_steps, 2)  # (B, G, A, T, 2)
+    with torch.no_grad():
+        explained = torch._dynamo.explain(planner.model.denoise)(enc, noisy, torch.full(noisy.shape[:2], 4))
+    assert explained.graph_break_count == 1, [reason.reason.splitlines()[0] for reason in explained.break_reasons]
+
+
+@pytest.mark.parametrize("slow", ["onednn", "mkl"])
+def test_linear_layers_take_the_library_measured_faster(monkeypatch, slow: str) -> None:
+    # model.onednn_faster times both libraries once; whichever is made 20 ms slower here must lose.
+    def slowed(kernel):
+        return lambda *args: time.sleep(0.02) or kernel(*args)
+
+    if slow == "onednn":
+        monkeypatch.setattr(model_module, "_onednn_linear_kernel", slowed(model_module._onednn_linear_kernel))
+    else:
+        monkeypatch.setattr(torch, "addmm", slowed(torch.addmm))
+    monkeypatch.setattr(model_module, "ONEDNN_FASTER", None)
+    assert model_module.onednn_faster() == (slow == "mkl" and torch.backends.mkldnn.is_available())
+    x = torch.randn(4096, 256)
+    assert model_module.onednn(x, torch.randn(512, 256)) == model_module.onednn_faster()
 
 
 def test_chunk_features_are_the_rollout_from_the_agents_own_frame() -> None:
@@ -364,7 +409,7 @@ def test_plans_are_those_of_the_planner_before_the_speed_ups(monkeypatch, onednn
     planner.model.load_state_dict(ref["model"])
     context = SceneContext(**ref["context"])
     assert not bool(context.agent_valid.all())  # a batch with padding: the masked paths count
-    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0 if onednn else 1 << 62)
+    through_onednn(monkeypatch, onednn)
     out = planner.eval().plan(context, 3, torch.Generator().manual_seed(7), return_chain=True, sample_sigma_min=0.2)
     valid = context.agent_valid[:, None, :, None, None]
     assert ((out.states - ref["states"]).abs() * valid).max() < 1e-4

@@ -15,6 +15,7 @@ dynamics in each agent's own frame.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import torch
@@ -30,23 +31,67 @@ SPEED_SCALE = 10.0
 
 
 ONEDNN_MIN_MACS = 1 << 21  # below this many multiply-adds a oneDNN call costs more than it saves (measured)
+# Read once: torch.compile cannot trace torch.backends and would break its graph at every linear layer.
+ONEDNN_AVAILABLE = torch.backends.mkldnn.is_available()
+ONEDNN_FASTER: bool | None = None  # set by `onednn_faster` on first use
+
+
+def onednn_faster() -> bool:
+    """Whether oneDNN's float32 matmul outruns MKL's, which torch uses otherwise, on this CPU: a (2048, 256) x
+    (256, 1024) linear layer, as the planner's, timed through both (best of 5, interleaved; ~0.15 s once per
+    process, at its thread count then). It goes either way: 2.2x MKL's rate on one AMD EPYC measured here,
+    0.8x on another (AVX2 only); `scripts/bench_planner.py` prints both rates."""
+    global ONEDNN_FASTER
+    if ONEDNN_FASTER is None:
+        ONEDNN_FASTER = False
+        if ONEDNN_AVAILABLE:
+            x, weight, bias = torch.randn(2048, 256), torch.randn(1024, 256), torch.zeros(1024)
+            kernels = (lambda: _onednn_linear_kernel(x, weight, bias, "none"), lambda: torch.addmm(bias, x, weight.t()))
+            for kernel in kernels:  # warm-up
+                kernel()
+            rounds = [[timed_once(kernel) for kernel in kernels] for _ in range(5)]
+            ONEDNN_FASTER = min(r[0] for r in rounds) < min(r[1] for r in rounds)
+    return ONEDNN_FASTER
+
+
+def timed_once(fn) -> float:
+    start = time.perf_counter()
+    fn()
+    return time.perf_counter() - start
 
 
 def onednn(x: torch.Tensor, weight: torch.Tensor) -> bool:
-    """Whether a linear layer on x may run through oneDNN: float32 on CPU without autocast, and a matmul of at
-    least ONEDNN_MIN_MACS. On AMD CPUs oneDNN's fp32 matmul runs 2.2x MKL's, which torch uses otherwise
-    (`scripts/bench_planner.py` prints both rates), and it fuses the bias (and a GELU) into its matmul. Not
-    inside torch.compile, whose lowering of the oneDNN op wants frozen weights (`Planner.compile_sampling`
-    keeps them as inputs)."""
+    """Whether a linear layer on x runs through oneDNN: float32 on CPU without autocast, a matmul of at least
+    ONEDNN_MIN_MACS, and oneDNN the faster library here (`onednn_faster`); it also fuses the bias (and a GELU)
+    into its matmul."""
     return (x.device.type == "cpu" and x.dtype == weight.dtype == torch.float32
             and x.numel() * weight.shape[0] >= ONEDNN_MIN_MACS and not torch.is_autocast_enabled("cpu")
-            and torch.backends.mkldnn.is_available() and not torch.compiler.is_compiling())
+            and onednn_faster())
+
+
+def _onednn_linear_kernel(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None,
+                          activation: str) -> torch.Tensor:
+    return torch.ops.mkldnn._linear_pointwise(x, weight, bias, activation, [], "none" if activation == "gelu" else "")
+
+
+# Inside torch.compile the oneDNN call is this opaque op: inductor's own lowering of mkldnn._linear_pointwise
+# wants frozen, prepacked weights (`Planner.compile_sampling` keeps them as graph inputs), and without it the
+# compiled graph would multiply through MKL, the slower library where `onednn_faster`. Eager calls skip the
+# op's dispatch cost.
+_compiled_onednn_linear = torch.library.custom_op("scorp_sumo::onednn_linear", mutates_args=())(_onednn_linear_kernel)
+
+
+@_compiled_onednn_linear.register_fake
+def _(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None, activation: str) -> torch.Tensor:
+    return x.new_empty((*x.shape[:-1], weight.shape[0]))
 
 
 def onednn_linear(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None,
                   activation: str = "none") -> torch.Tensor:
     """x (..., I) @ weight (O, I)ᵀ + bias (O,), then ``activation`` ("none" or "gelu", erf) fused: (..., O)."""
-    return torch.ops.mkldnn._linear_pointwise(x, weight, bias, activation, [], "none" if activation == "gelu" else "")
+    if torch.compiler.is_compiling():
+        return _compiled_onednn_linear(x, weight, bias, activation)
+    return _onednn_linear_kernel(x, weight, bias, activation)
 
 
 class OneDNNLinear(torch.autograd.Function):

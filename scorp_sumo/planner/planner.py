@@ -11,7 +11,7 @@ from torch import nn
 from scorp_sumo.dynamics import ControlNormalizer, rollout
 from scorp_sumo.planner.checkpoint import CheckpointError, load_checkpoint
 from scorp_sumo.planner.diffusion import Diffusion
-from scorp_sumo.planner.model import PlannerModel, SceneEncoding
+from scorp_sumo.planner.model import PlannerModel, SceneEncoding, onednn_faster
 from scorp_sumo.planner.presets import PlannerConfig
 from scorp_sumo.scene import SceneContext
 
@@ -40,13 +40,13 @@ class Planner(nn.Module):
         self._compiled_denoise = None  # set by `compile_sampling`; the likelihood calls stay eager
 
     def compile_sampling(self, **options) -> Planner:
-        """Plan through ``torch.compile`` (``options`` go to it): fused elementwise kernels and no per-operation
-        Python: 1.4x faster planning for the small preset on a 2-core CPU (29 -> 21 ms, scripts/bench_planner.py
-        --compile), after a first call that compiles (2-45 s; cached on disk afterwards). For the paper preset
-        eager planning is faster where oneDNN outruns MKL (AMD CPUs: 502 against 832 ms), as the compiled graph
-        multiplies through MKL (see `model.onednn`). Only sampling is
-        compiled; the log-likelihood calls with gradients stay eager. The weights stay inputs of the compiled
-        graph, so updates in place (an optimiser step, load_state_dict) are planned with. Returns self."""
+        """Plan through ``torch.compile`` (``options`` go to it): fused elementwise kernels and less per-operation
+        Python, after a first call that compiles (3-20 s; cached on disk afterwards). Measured on a 2-core AMD
+        EPYC (scripts/bench_planner.py --compile): small preset 1.6x faster than eager, paper preset 1.04x.
+        Only sampling is compiled; the log-likelihood calls with gradients stay eager. The weights stay inputs
+        of the compiled graph, so updates in place (an optimiser step, load_state_dict) are planned with; the
+        linear layers take the library `model.onednn_faster` picks, chosen before compiling. Returns self."""
+        onednn_faster()  # the choice is a constant of the compiled graph: make it eagerly, not traced
         self._compiled_denoise = torch.compile(self.model.denoise, **options)
         return self
 
