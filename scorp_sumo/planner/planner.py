@@ -42,7 +42,7 @@ class Planner(nn.Module):
     def compile_sampling(self, **options) -> Planner:
         """Plan through ``torch.compile`` (``options`` go to it): fused elementwise kernels and less per-operation
         Python, after a first call that compiles (3-20 s; cached on disk afterwards). Measured on a 2-core AMD
-        EPYC (scripts/bench_planner.py --compile): small preset 1.6x faster than eager, paper preset 1.04x.
+        EPYC (scripts/bench_planner.py --compile): small preset 1.6x faster than eager, paper preset 1.01-1.04x.
         Only sampling is compiled; the log-likelihood calls with gradients stay eager. The weights stay inputs
         of the compiled graph, so updates in place (an optimiser step, load_state_dict) are planned with; the
         linear layers take the library `model.onednn_faster` picks, chosen before compiling. Returns self."""
