@@ -35,7 +35,7 @@ from torch.utils._python_dispatch import TorchDispatchMode
 from torch.utils.flop_counter import FlopCounterMode, register_flop_formula
 
 from scorp_sumo.planner import Planner, get_preset
-from scorp_sumo.planner.model import onednn_faster
+from scorp_sumo.planner import model as planner_model
 from scorp_sumo.scene import SceneContext
 from scorp_sumo.train.pretrain import fit_normalizer, pretrain_loss
 from scorp_sumo.train.synthetic import SyntheticSceneDataset
@@ -43,8 +43,9 @@ from scorp_sumo.train.synthetic import SyntheticSceneDataset
 
 def matmul_rates(n: int = 2048, repeats: int = 5) -> dict[str, float]:
     """FLOP/s of an n x n float32 matmul through each CPU kernel library torch has: MKL (``a @ b``, torch's
-    default) and oneDNN (`scorp_sumo.planner.model.Linear` takes the faster, `onednn_faster`). Between CPUs
-    either may win, by up to ~2x; the bound takes the faster, which is what the hardware can do."""
+    default) and oneDNN (`scorp_sumo.planner.model.Linear` takes oneDNN where the CPU has AVX-512,
+    `USE_ONEDNN`). Between CPUs either may win, by up to ~2x; the bound takes the faster, which is what the
+    hardware can do."""
     a, b, zero = torch.randn(n, n), torch.randn(n, n), torch.zeros(n)
     kernels = {"mkl": lambda: a @ b}
     if torch.backends.mkldnn.is_available():
@@ -221,9 +222,9 @@ def run(args: argparse.Namespace) -> None:
     """Every bound uses the matmul rate measured just before its timing: on a shared machine the rate moves
     by tens of percent within minutes."""
     torch.manual_seed(0)
-    library = "oneDNN" if onednn_faster() else "MKL"  # measured before any FLOPs are counted
-    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads; linear layers through {library} "
-          "(model.onednn_faster)")
+    library = "oneDNN" if planner_model.USE_ONEDNN else "MKL"
+    print(f"torch {torch.__version__}, {torch.get_num_threads()} threads, CPU capability "
+          f"{torch.backends.cpu.get_cpu_capability()}: linear layers through {library} (model.USE_ONEDNN)")
     for name in args.presets:
         cfg = get_preset(name)
         planner = Planner(cfg).eval()

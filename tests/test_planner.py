@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from pathlib import Path
 
 import pytest
@@ -32,7 +31,7 @@ def context():
 def through_onednn(monkeypatch, onednn: bool) -> None:
     """Every linear layer through oneDNN, whatever its size and whichever library is faster here, or none."""
     monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0 if onednn else 1 << 62)
-    monkeypatch.setattr(model_module, "ONEDNN_FASTER", onednn)
+    monkeypatch.setattr(model_module, "USE_ONEDNN", onednn)
 
 
 def perturbed(config: PlannerConfig = TINY) -> Planner:
@@ -298,9 +297,13 @@ def test_onednn_linear_layers_plan_as_torchs_own(context, monkeypatch) -> None:
     through_onednn(monkeypatch, False)
     plain = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
     calls = []
-    through_onednn(monkeypatch, True)
     original = torch.ops.mkldnn._linear_pointwise
     monkeypatch.setattr(torch.ops.mkldnn, "_linear_pointwise", lambda *a: calls.append(a[3]) or original(*a))
+    monkeypatch.setattr(model_module, "ONEDNN_MIN_MACS", 0)  # every size would qualify, but on a CPU where
+    monkeypatch.setattr(model_module, "USE_ONEDNN", False)  # MKL is the faster library none takes oneDNN
+    planner.plan(context, 3, torch.Generator().manual_seed(4))
+    assert not calls
+    through_onednn(monkeypatch, True)
     fused = planner.plan(context, 3, torch.Generator().manual_seed(4), return_chain=True)
     assert "gelu" in calls and "none" in calls
     assert (plain.states - fused.states).abs().max() < 1e-4
@@ -366,22 +369,6 @@ def test_compiled_denoiser_breaks_its_graph_only_for_the_distinct_steps(context,
     with torch.no_grad():
         explained = torch._dynamo.explain(planner.model.denoise)(enc, noisy, torch.full(noisy.shape[:2], 4))
     assert explained.graph_break_count == 1, [reason.reason.splitlines()[0] for reason in explained.break_reasons]
-
-
-@pytest.mark.parametrize("slow", ["onednn", "mkl"])
-def test_linear_layers_take_the_library_measured_faster(monkeypatch, slow: str) -> None:
-    # model.onednn_faster times both libraries once; whichever is made 20 ms slower here must lose.
-    def slowed(kernel):
-        return lambda *args: time.sleep(0.02) or kernel(*args)
-
-    if slow == "onednn":
-        monkeypatch.setattr(model_module, "_onednn_linear_kernel", slowed(model_module._onednn_linear_kernel))
-    else:
-        monkeypatch.setattr(torch, "addmm", slowed(torch.addmm))
-    monkeypatch.setattr(model_module, "ONEDNN_FASTER", None)
-    assert model_module.onednn_faster() == (slow == "mkl" and torch.backends.mkldnn.is_available())
-    x = torch.randn(4096, 256)
-    assert model_module.onednn(x, torch.randn(512, 256)) == model_module.onednn_faster()
 
 
 def test_chunk_features_are_the_rollout_from_the_agents_own_frame() -> None:

@@ -15,7 +15,6 @@ dynamics in each agent's own frame.
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
 
 import torch
@@ -33,40 +32,21 @@ SPEED_SCALE = 10.0
 ONEDNN_MIN_MACS = 1 << 21  # below this many multiply-adds a oneDNN call costs more than it saves (measured)
 # Read once: torch.compile cannot trace torch.backends and would break its graph at every linear layer.
 ONEDNN_AVAILABLE = torch.backends.mkldnn.is_available()
-ONEDNN_FASTER: bool | None = None  # set by `onednn_faster` on first use
-
-
-def onednn_faster() -> bool:
-    """Whether oneDNN's float32 matmul outruns MKL's, which torch uses otherwise, on this CPU: a (2048, 256) x
-    (256, 1024) linear layer, as the planner's, timed through both (best of 5, interleaved; ~0.15 s once per
-    process, at its thread count then). It goes either way: 2.2x MKL's rate on one AMD EPYC measured here,
-    0.8x on another (AVX2 only); `scripts/bench_planner.py` prints both rates."""
-    global ONEDNN_FASTER
-    if ONEDNN_FASTER is None:
-        ONEDNN_FASTER = False
-        if ONEDNN_AVAILABLE:
-            x, weight, bias = torch.randn(2048, 256), torch.randn(1024, 256), torch.zeros(1024)
-            kernels = (lambda: _onednn_linear_kernel(x, weight, bias, "none"), lambda: torch.addmm(bias, x, weight.t()))
-            for kernel in kernels:  # warm-up
-                kernel()
-            rounds = [[timed_once(kernel) for kernel in kernels] for _ in range(5)]
-            ONEDNN_FASTER = min(r[0] for r in rounds) < min(r[1] for r in rounds)
-    return ONEDNN_FASTER
-
-
-def timed_once(fn) -> float:
-    start = time.perf_counter()
-    fn()
-    return time.perf_counter() - start
+# The library of the linear layers, by the CPU rather than by a timing, so that a seed gives bit-identical
+# runs in every process on a machine (a resumed run equals the uninterrupted one). Measured
+# (`scripts/bench_planner.py` prints both rates): on one AMD EPYC oneDNN's float32 matmul ran 2.2x MKL's
+# (torch's default; a gap that size points to AVX-512, which MKL does not use on AMD: that CPU's ISA was not
+# recorded), on one with AVX2 only 0.8x.
+USE_ONEDNN = ONEDNN_AVAILABLE and torch.backends.cpu.get_cpu_capability() == "AVX512"
 
 
 def onednn(x: torch.Tensor, weight: torch.Tensor) -> bool:
     """Whether a linear layer on x runs through oneDNN: float32 on CPU without autocast, a matmul of at least
-    ONEDNN_MIN_MACS, and oneDNN the faster library here (`onednn_faster`); it also fuses the bias (and a GELU)
-    into its matmul."""
+    ONEDNN_MIN_MACS, and a CPU where oneDNN is the faster library (USE_ONEDNN); it also fuses the bias (and a
+    GELU) into its matmul."""
     return (x.device.type == "cpu" and x.dtype == weight.dtype == torch.float32
             and x.numel() * weight.shape[0] >= ONEDNN_MIN_MACS and not torch.is_autocast_enabled("cpu")
-            and onednn_faster())
+            and USE_ONEDNN)
 
 
 def _onednn_linear_kernel(x: torch.Tensor, weight: torch.Tensor, bias: torch.Tensor | None,
@@ -76,8 +56,8 @@ def _onednn_linear_kernel(x: torch.Tensor, weight: torch.Tensor, bias: torch.Ten
 
 # Inside torch.compile the oneDNN call is this opaque op: inductor's own lowering of mkldnn._linear_pointwise
 # wants frozen, prepacked weights (`Planner.compile_sampling` keeps them as graph inputs), and without it the
-# compiled graph would multiply through MKL, the slower library where `onednn_faster`. Eager calls skip the
-# op's dispatch cost.
+# compiled graph would multiply through MKL, the slower library where USE_ONEDNN. Eager calls skip the op's
+# dispatch cost.
 _compiled_onednn_linear = torch.library.custom_op("scorp_sumo::onednn_linear", mutates_args=())(_onednn_linear_kernel)
 
 

@@ -11,7 +11,7 @@ from torch import nn
 from scorp_sumo.dynamics import ControlNormalizer, rollout
 from scorp_sumo.planner.checkpoint import CheckpointError, load_checkpoint
 from scorp_sumo.planner.diffusion import Diffusion
-from scorp_sumo.planner.model import PlannerModel, SceneEncoding, onednn_faster
+from scorp_sumo.planner.model import PlannerModel, SceneEncoding
 from scorp_sumo.planner.presets import PlannerConfig
 from scorp_sumo.scene import SceneContext
 
@@ -45,8 +45,7 @@ class Planner(nn.Module):
         EPYC (scripts/bench_planner.py --compile): small preset 1.6x faster than eager, paper preset 1.01-1.04x.
         Only sampling is compiled; the log-likelihood calls with gradients stay eager. The weights stay inputs
         of the compiled graph, so updates in place (an optimiser step, load_state_dict) are planned with; the
-        linear layers take the library `model.onednn_faster` picks, chosen before compiling. Returns self."""
-        onednn_faster()  # the choice is a constant of the compiled graph: make it eagerly, not traced
+        linear layers take the library eager planning takes (`model.USE_ONEDNN`). Returns self."""
         self._compiled_denoise = torch.compile(self.model.denoise, **options)
         return self
 
