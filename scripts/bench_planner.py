@@ -45,19 +45,12 @@ def matmul_rates(n: int = 2048, repeats: int = 5) -> dict[str, float]:
     """FLOP/s of an n x n float32 matmul through each CPU kernel library torch has: MKL (``a @ b``, torch's
     default) and oneDNN (`scorp_sumo.planner.model.Linear` takes oneDNN where the CPU has AVX-512,
     `USE_ONEDNN`). Between CPUs either may win, by up to ~2x; the bound takes the faster, which is what the
-    hardware can do."""
+    hardware can do. Each the best of ``repeats`` calls, as the planner's timings are."""
     a, b, zero = torch.randn(n, n), torch.randn(n, n), torch.zeros(n)
     kernels = {"mkl": lambda: a @ b}
     if torch.backends.mkldnn.is_available():
         kernels["onednn"] = lambda: torch.ops.mkldnn._linear_pointwise(a, b, zero, "none", [], "")
-    rates = {}
-    for name, kernel in kernels.items():
-        kernel()
-        start = time.perf_counter()
-        for _ in range(repeats):
-            kernel()
-        rates[name] = 2 * n**3 * repeats / (time.perf_counter() - start)
-    return rates
+    return {name: 2 * n**3 / timed(kernel, repeats) for name, kernel in kernels.items()}
 
 
 def matmul_rate() -> tuple[float, str]:
@@ -67,11 +60,9 @@ def matmul_rate() -> tuple[float, str]:
 
 
 def timed(fn, repeats: int) -> float:
-    fn()  # warm-up
-    start = time.perf_counter()
-    for _ in range(repeats):
-        fn()
-    return (time.perf_counter() - start) / repeats
+    """The best of ``repeats`` calls after a warm-up: on a shared machine the others carry its neighbours' load."""
+    fn()
+    return min(timed_calls(fn, 1) for _ in range(repeats))
 
 
 @register_flop_formula(torch.ops.mkldnn._linear_pointwise)
@@ -232,7 +223,7 @@ def run(args: argparse.Namespace) -> None:
 
         def plan(planner: Planner = planner, ctx=ctx) -> None:
             planner.plan(ctx, args.candidates, torch.Generator().manual_seed(0))
-        repeats = 1 if name == "paper" else args.repeats
+        repeats = args.repeats
         work = flops(plan)
         rate, rates = matmul_rate()
         seconds = timed(plan, repeats)
