@@ -35,8 +35,8 @@ ONEDNN_AVAILABLE = torch.backends.mkldnn.is_available()
 # The library of the linear layers, by the CPU rather than by a timing, so that a seed gives bit-identical
 # runs in every process on a machine (a resumed run equals the uninterrupted one). Measured
 # (`scripts/bench_planner.py` prints both rates): on one AMD EPYC oneDNN's float32 matmul ran 2.2x MKL's
-# (torch's default; a gap that size points to AVX-512, which MKL does not use on AMD: that CPU's ISA was not
-# recorded), on one with AVX2 only 0.8x.
+# (torch's default) at 163 GFLOP/s on one thread, past AVX2's 32 flops a cycle, so with AVX-512, which MKL
+# does not use on AMD; on one with AVX2 only, 0.8x.
 USE_ONEDNN = ONEDNN_AVAILABLE and torch.backends.cpu.get_cpu_capability() == "AVX512"
 
 
