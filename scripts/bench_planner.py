@@ -48,21 +48,15 @@ def matmul_rates(n: int = 2048, repeats: int = 5) -> dict[str, float]:
     hardware can do. Each the best of ``repeats`` calls, as the planner's timings are."""
     a, b, zero = torch.randn(n, n), torch.randn(n, n), torch.zeros(n)
     kernels = {"mkl": lambda: a @ b}
-    if torch.backends.mkldnn.is_available():
-        kernels["onednn"] = lambda: torch.ops.mkldnn._linear_pointwise(a, b, zero, "none", [], "")
-    return {name: 2 * n**3 / timed(kernel, repeats) for name, kernel in kernels.items()}
+    if planner_model.ONEDNN_AVAILABLE:
+        kernels["onednn"] = lambda: planner_model.onednn_linear(a, b, zero)
+    return {name: 2 * n**3 / best_seconds(kernel, repeats) for name, kernel in kernels.items()}
 
 
 def matmul_rate() -> tuple[float, str]:
     """The best rate of `matmul_rates` and, for the printout, all of them."""
     rates = matmul_rates()
     return max(rates.values()), ", ".join(f"{name} {rate / 1e9:.0f}" for name, rate in rates.items())
-
-
-def timed(fn, repeats: int) -> float:
-    """The best of ``repeats`` calls after a warm-up: on a shared machine the others carry its neighbours' load."""
-    fn()
-    return min(timed_calls(fn, 1) for _ in range(repeats))
 
 
 @register_flop_formula(torch.ops.mkldnn._linear_pointwise)
@@ -99,11 +93,12 @@ class MatmulShapes(TorchDispatchMode):
         return func(*args, **(kwargs or {}))
 
 
-def best_seconds(fn, rounds: int = 3, round_seconds: float = 0.005) -> float:
-    """Best per-call time over ``rounds`` rounds of enough calls to fill ``round_seconds``, after a warm-up."""
+def best_seconds(fn, rounds: int, round_seconds: float = 0.0) -> float:
+    """Best per-call time over ``rounds`` rounds of enough calls to fill ``round_seconds`` (one call by default),
+    after a warm-up: on a shared machine the slower rounds carry the neighbours' load."""
     fn()
     calls = 1
-    while timed_calls(fn, calls) < round_seconds:
+    while round_seconds and timed_calls(fn, calls) < round_seconds:
         calls *= 2
     return min(timed_calls(fn, calls) for _ in range(rounds)) / calls
 
@@ -125,9 +120,9 @@ def alone_seconds(batch: int, m: int, k: int, n: int) -> float:
         a, weight, bias = torch.randn(m, k), torch.randn(n, k), torch.zeros(n)
         b = weight.t().contiguous()
         kernels = [lambda: torch.addmm(bias, a, weight.t()), lambda: torch.mm(a, b)]
-        if torch.backends.mkldnn.is_available():
-            kernels.append(lambda: torch.ops.mkldnn._linear_pointwise(a, weight, bias, "none", [], ""))
-    return min(best_seconds(kernel) for kernel in kernels)
+        if planner_model.ONEDNN_AVAILABLE:
+            kernels.append(lambda: planner_model.onednn_linear(a, weight, bias))
+    return min(best_seconds(kernel, 3, 0.005) for kernel in kernels)
 
 
 def matmul_floor(fn) -> tuple[float, int]:
@@ -223,10 +218,9 @@ def run(args: argparse.Namespace) -> None:
 
         def plan(planner: Planner = planner, ctx=ctx) -> None:
             planner.plan(ctx, args.candidates, torch.Generator().manual_seed(0))
-        repeats = args.repeats
         work = flops(plan)
         rate, rates = matmul_rate()
-        seconds = timed(plan, repeats)
+        seconds = best_seconds(plan, args.repeats)
         floor, matmuls = matmul_floor(plan)
         rate_after, _ = matmul_rate()
         rate = max(rate, rate_after)  # the rate moves: the faster reading gives the stricter bound
@@ -242,7 +236,7 @@ def run(args: argparse.Namespace) -> None:
             plan()  # compiles
             first = time.perf_counter() - tick
             rate, _ = matmul_rate()
-            seconds = timed(plan, repeats)
+            seconds = best_seconds(plan, args.repeats)
             print(f"{name}: compiled (first call {first:.0f} s): {seconds * 1e3:.0f} ms, at {rate / 1e9:.1f} "
                   f"GFLOP/s measured/bound {seconds * rate / work:.2f}")
     cfg = get_preset("small")
@@ -261,8 +255,8 @@ def run(args: argparse.Namespace) -> None:
 
     work = flops(step)
     rate, _ = matmul_rate()
-    seconds = timed(step, args.repeats)
-    data_seconds = timed(lambda: batches[1], args.repeats)
+    seconds = best_seconds(step, args.repeats)
+    data_seconds = best_seconds(lambda: batches[1], args.repeats)
     print(f"small: pre-training step batch {args.train_batch}: {seconds * 1e3:.0f} ms "
           f"= {args.train_batch / seconds:.1f} samples/s (+ {data_seconds * 1e3:.0f} ms synthetic data), "
           f"{work / 1e9:.2f} GFLOP -> bound {work / rate * 1e3:.0f} ms, measured/bound {seconds * rate / work:.1f}")
