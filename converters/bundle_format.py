@@ -10,16 +10,11 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 import re
-import shutil
-import tempfile
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
-from converters.errors import ConversionError
 from converters.womd.types import Scenario
 
 FORMAT_NAME = "scorp-scenario-bundle"
@@ -88,37 +83,6 @@ def track_arrays(scenario: Scenario, dispositions: list[str], roles: list[tuple[
         "sumo_id": np.array(sumo_ids, dtype="U64"),
         "timestamps": scenario.timestamps_seconds,
     }
-
-
-def write_json(path: Path, data: object) -> None:
-    path.write_text(json.dumps(data, indent=1, sort_keys=False) + "\n")
-
-
-def write_atomically(final: Path, fill: Callable[[Path], None]) -> None:
-    """Create folder ``final`` by filling a temporary sibling folder and renaming it.
-
-    On any exception the temporary folder is removed and ``final`` is left as it was. An existing
-    ``final`` is replaced only after the new one is complete.
-    """
-    final = Path(final)
-    parent = final.parent
-    try:
-        parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{final.name}.", suffix=".partial", dir=parent))
-    except OSError as err:
-        raise ConversionError(f"{parent}: cannot write the bundle there ({err.strerror or err})") from None
-    try:
-        fill(tmp)
-        if final.exists():
-            old = parent / f".{final.name}.old{os.getpid()}"
-            final.rename(old)
-            tmp.rename(final)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            tmp.rename(final)
-    finally:
-        if tmp.exists():
-            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def is_complete(folder: Path, scenario_id: str) -> bool:

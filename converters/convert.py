@@ -34,10 +34,9 @@ from converters.bundle_format import (
     is_complete,
     map_arrays,
     track_arrays,
-    write_atomically,
-    write_json,
 )
 from converters.errors import ConversionError, RecordError
+from converters.files import write_folder, write_json
 from converters.geometry.boxes import box_corners
 from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
@@ -250,7 +249,7 @@ def convert_scenario(scenario: Scenario, out_root: Path, configs: Configs, sourc
                         "agents": asdict(configs.agents), "routes": asdict(configs.routes)},
         })
 
-    write_atomically(final, fill)
+    write_folder(final, fill)
     return Outcome(source, record, "converted", sid, name, "", {k: round(v, 4) for k, v in seconds.items()})
 
 

@@ -22,8 +22,8 @@ from pathlib import Path
 
 import torch
 
-from converters.bundle_format import write_json
 from converters.convert import Configs, convert_all
+from converters.files import write_json
 from scorp_sumo.evaluate import DRIVERS, closed_loop_episode
 from scorp_sumo.metrics import aggregate, format_aggregate
 from scorp_sumo.planner import Planner

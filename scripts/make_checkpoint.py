@@ -23,7 +23,7 @@ from pathlib import Path
 
 import torch
 
-from converters.bundle_format import write_json
+from converters.files import write_json
 from scorp_sumo.planner.checkpoint import load_checkpoint, save_checkpoint
 from scorp_sumo.train import TrainConfig, train
 from scorp_sumo.train.generate import GenerateConfig, generate

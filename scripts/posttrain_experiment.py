@@ -54,7 +54,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from converters.bundle_format import write_atomically, write_json
+from converters.files import write_folder, write_json
 from scorp_sumo.evaluate import closed_loop_config, closed_loop_episode, score_episode
 from scorp_sumo.evaluate.run import file_digest
 from scorp_sumo.metrics import aggregate, format_aggregate
@@ -81,7 +81,7 @@ def training_data(args: argparse.Namespace, split: dict) -> tuple[list[Path], li
     out = args.out / "train_windows"
     if not out.is_dir():  # written atomically: a folder there is complete
         config = GenerateConfig(windows=args.train_windows, windows_per_run=2, seed=2000, workers=2)
-        write_atomically(out, lambda tmp: generate(networks, tmp, config))
+        write_folder(out, lambda tmp: generate(networks, tmp, config))
     windows = sorted(p for p in out.iterdir() if p.is_dir())
     if args.train_data == "generated":
         return [out], windows, networks
@@ -252,7 +252,7 @@ def fresh_held_out(args: argparse.Namespace, split: dict) -> list[Path]:
             generate([ROOT / r["sumocfg"] for r in split["held_out"]], tmp, config)
             write_json(tmp / "generate.json", asdict(config))
 
-        write_atomically(out, write)
+        write_folder(out, write)
     return sorted(p for p in out.iterdir() if p.is_dir())
 
 

@@ -273,7 +273,7 @@ def test_unwritable_output_folder(tmp_path: Path, capsys: pytest.CaptureFixture[
     out.chmod(0o500)
     try:
         assert main(["convert", str(BUNDLED_WOMD / "t_junction.tfrecord"), "--out", str(out)]) == 1
-        assert "cannot write the bundle there" in capsys.readouterr().err
+        assert "cannot write there" in capsys.readouterr().err
     finally:
         out.chmod(0o700)
 

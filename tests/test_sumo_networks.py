@@ -13,6 +13,8 @@ from pathlib import Path
 import libsumo
 import pytest
 
+from scorp_sumo.sim.versions import PACKAGES, one_sumo_version, sumo_versions
+
 ROOT = Path(__file__).resolve().parents[1]
 BUNDLED = ROOT / "networks" / "sumo"
 NAMES = ("intersection", "merge", "arterial")
@@ -125,9 +127,17 @@ def test_committed_files_match_the_generator(tmp_path):
             assert path.read_text() == committed.read_text(), f"{committed} drifted: rerun the script"
             continue
         (new_version, new), (old_version, old) = net_body(path), net_body(committed)
-        if new != old and new_version != old_version:
-            pytest.skip(f"{committed.name} was built by netconvert {old_version}, this is {new_version}")
+        assert new_version == old_version, f"{committed.name} was built by netconvert {old_version}, this is " \
+                                           f"{new_version}: pyproject pins the SUMO that wrote it"
         assert new == old, f"{committed} drifted from its sources: rerun scripts/make_sumo_networks.py"
+
+
+def test_one_sumo_version_is_installed_and_loaded():
+    found = sumo_versions()
+    assert set(found) == {*PACKAGES, "libsumo (loaded)"}
+    assert one_sumo_version() == found["eclipse-sumo"] == found["libsumo (loaded)"], found
+    # The binaries that netconvert and sumo run are that release too.
+    assert load_generator("make_random_scenarios").sumo_version() == found["eclipse-sumo"]
 
 
 def test_random_scenarios_match_their_generator_and_carry_their_randomness(tmp_path):
@@ -135,15 +145,16 @@ def test_random_scenarios_match_their_generator_and_carry_their_randomness(tmp_p
     written = generator.main(tmp_path)
     assert {p.relative_to(tmp_path) for p in written} == {
         p.relative_to(BUNDLED) for name in generator.NAMES for p in (BUNDLED / name).rglob("*") if p.is_file()}
-    committed_version = re.search(r"with SUMO (\S+)\. -->", (BUNDLED / "grid_actuated" / "grid_actuated.sumocfg")
-                                  .read_text()).group(1)
-    if committed_version != generator.sumo_version():
-        pytest.skip(f"the scenarios were made with SUMO {committed_version}, this is {generator.sumo_version()}")
-    for path in written:
-        assert path.read_text() == (BUNDLED / path.relative_to(tmp_path)).read_text(), f"{path.name} drifted"
     text = {name: "".join(p.read_text() for p in (BUNDLED / name).glob("*.xml")) for name in generator.NAMES}
     assert all(re.search(r'sigma="0\.[1-9]', t) for t in text.values())
     assert 'type="actuated"' in text["grid_actuated"] and "<person" in text["grid_actuated"]
     assert "exp(" in text["grid_actuated"]  # Poisson flows
     assert "<routeDistribution" in text["spider_routes"] and 'probability="0.25"' in text["spider_routes"]
     assert 'departLane="random"' in text["random_mixed"] and "<person" in text["random_mixed"]
+    committed_version = re.search(r"with SUMO (\S+)\. -->", (BUNDLED / "grid_actuated" / "grid_actuated.sumocfg")
+                                  .read_text()).group(1)
+    # pyproject pins SUMO to the version that wrote them: another one is an install that does not follow it.
+    assert committed_version == generator.sumo_version(), \
+        f"the scenarios were made with SUMO {committed_version}, this install has {generator.sumo_version()}"
+    for path in written:
+        assert path.read_text() == (BUNDLED / path.relative_to(tmp_path)).read_text(), f"{path.name} drifted"

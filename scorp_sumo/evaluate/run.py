@@ -20,7 +20,7 @@ from typing import Any
 
 import torch
 
-from converters.bundle_format import write_atomically, write_json
+from converters.files import write_folder, write_json
 from scorp_sumo import __version__
 from scorp_sumo.config import add_config_arguments, config_from_args
 from scorp_sumo.evaluate.closed_loop import drive_episode
@@ -227,7 +227,7 @@ def evaluate(config: EvaluateConfig, sim: SimConfig = SimConfig(), progress: boo
 
     out = Path(config.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    write_atomically(out, fill)
+    write_folder(out, fill)
     return results
 
 

@@ -35,9 +35,8 @@ from converters.bundle_format import (
     FORMAT_VERSION,
     MANIFEST,
     MAP_KINDS,
-    write_atomically,
-    write_json,
 )
+from converters.files import write_folder, write_json
 from converters.sumo_net.signals import signal_program_xml
 from converters.sumo_run import sumocfg_xml
 from scorp_sumo.config import add_config_arguments, config_from_args
@@ -177,7 +176,7 @@ def run_job(job: RunJob, out_root: str, config: GenerateConfig) -> list[str]:
             if window.sdc < 0:
                 continue  # nobody stays through the window
             state = complete_routes(tmp / f"state-{w}.xml", routes[w])
-            write_atomically(Path(out_root) / name,
+            write_folder(Path(out_root) / name,
                              lambda folder, window=window, state=state: window.write(folder, net, lanes, state))
             names.append(name)
         return names

@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import sumo
 
-from converters.bundle_format import write_atomically
+from converters.files import write_folder
 
 BIN = Path(sumo.SUMO_HOME) / "bin"
 RANDOM_TRIPS = Path(sumo.SUMO_HOME) / "tools" / "randomTrips.py"
@@ -115,7 +115,7 @@ def build_scenario(spec: NetworkSpec, root: Path) -> Path:
 
     cfg = folder / f"{spec.name}.sumocfg"
     if not cfg.is_file():
-        write_atomically(folder, fill)
+        write_folder(folder, fill)
     return cfg
 
 
