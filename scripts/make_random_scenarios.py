@@ -1,6 +1,7 @@
 """Regenerate the bundled SUMO scenarios that are built the way SUMO users build theirs, with SUMO's own tools.
 
     python scripts/make_random_scenarios.py [folder]
+    python scripts/make_random_scenarios.py --held-out FOLDER [--seed N]
 
 Unlike the hand-made scenarios of scripts/make_sumo_networks.py (fixed flows, sigma = 0), these have
 everything that makes a SUMO simulation hard to branch exactly: random departures, route
@@ -14,10 +15,17 @@ the date lines the tools write into their headers are dropped, so reruns write t
   flows (``probability``) over route distributions, sigma 0.8.
 - random_mixed: random net (netgenerate --rand) with static lights; trips at random times, lanes,
   positions and speeds, cars, trucks, motorcycles, sigma 0.5, and person trips.
+
+``--held-out`` writes instead a family the project is never tuned on, into FOLDER, its nets and demand seeded
+by N (one family per seed): a spider net (6 arms, 4 rings, 2 lanes), a random net (another netgenerate
+seed, 1-2 lanes, static lights) and a 4 x 3 grid of one-lane streets with right-before-left junctions (tight
+turns), all with bike lanes, and random trips of cars, vans, 16.25 m trucks (a semitrailer's length) and
+bicycles, sigma 0.5-0.6.
 """
 
 from __future__ import annotations
 
+import argparse
 import functools
 import re
 import subprocess
@@ -70,6 +78,24 @@ NETGENERATE = {
                       "--default.lanenumber", "1"],
     "random_mixed": ["--rand", "--rand.iterations", "40", "--rand.min-distance", "80", "--rand.max-distance", "180",
                      "--default.lanenumber", "2", "--tls.guess", "true", "--sidewalks.guess", "true"],
+}
+
+
+HELD_OUT_VTYPES = ('<vTypeDistribution id="mix">\n'
+                   '        <vType id="car" vClass="passenger" sigma="0.6" probability="0.6"/>\n'
+                   '        <vType id="van" vClass="delivery" length="6.5" sigma="0.6" probability="0.1"/>\n'
+                   '        <vType id="truck" vClass="truck" length="16.25" sigma="0.5" probability="0.15"/>\n'
+                   '        <vType id="bike" vClass="bicycle" sigma="0.5" probability="0.15"/>\n'
+                   '    </vTypeDistribution>')
+HELD_OUT_NETGENERATE = {
+    "heldout_spider": ["--spider", "--spider.arm-number", "6", "--spider.circle-number", "4",
+                       "--spider.space-radius", "55", "--default.lanenumber", "2", "--bikelanes.guess", "true"],
+    "heldout_rand": ["--rand", "--rand.iterations", "60", "--rand.min-distance", "60", "--rand.max-distance", "150",
+                     "--default.lanenumber", "2", "--random-lanenumber", "true", "--tls.guess", "true",
+                     "--bikelanes.guess", "true"],
+    "heldout_grid": ["--grid", "--grid.x-number", "4", "--grid.y-number", "3", "--grid.length", "70",
+                     "--default.lanenumber", "1", "--default-junction-type", "right_before_left",
+                     "--bikelanes.guess", "true"],
 }
 
 
@@ -136,6 +162,26 @@ def write_scenario(name: str, folder: Path) -> list[Path]:
     return [folder / f for f in (net, *files, f"{name}.sumocfg")]
 
 
+def write_held_out_scenario(name: str, folder: Path, seed: int) -> list[Path]:
+    """One scenario of the held-out family (see the module docstring): trips routed by SUMO at departure, each
+    for its own vehicle class."""
+    folder.mkdir(parents=True, exist_ok=True)
+    net, routes = f"{name}.net.xml", f"{name}.rou.xml"
+    with tempfile.TemporaryDirectory(prefix=f"scorp-{name}-") as tmp_name:
+        tmp = Path(tmp_name)
+        run([str(BIN / "netgenerate"), *HELD_OUT_NETGENERATE[name], "--seed", str(seed), "--no-turnarounds", "true",
+             "--output-file", net], tmp)
+        (tmp / "vtypes.add.xml").write_text(f"<additional>\n    {HELD_OUT_VTYPES}\n</additional>\n")
+        random_trips(tmp, net, "trips.xml", "--period", "1", "--seed", str(seed + 1), "--random-depart",
+                     "--fringe-factor", "5", "--min-distance", "100",
+                     "--trip-attributes", 'type="mix" departLane="best" departSpeed="max"')
+        (folder / net).write_text(undated(tmp / net))
+        (folder / routes).write_text(f"{header()}<routes>\n    {HELD_OUT_VTYPES}\n{_body(undated(tmp / 'trips.xml'))}"
+                                     "\n</routes>\n")
+    (folder / f"{name}.sumocfg").write_text(sumocfg(name, (routes,)))
+    return [folder / f for f in (net, routes, f"{name}.sumocfg")]
+
+
 def _body(routes_xml: str) -> str:
     """The elements inside <routes>, sorted by departure as randomTrips wrote them (SUMO needs that order)."""
     inner = routes_xml.split("<routes", 1)[1].split(">", 1)[1].rsplit("</routes>", 1)[0]
@@ -167,6 +213,18 @@ def main(folder: Path = DEFAULT_FOLDER) -> list[Path]:
     return [path for name in NAMES for path in write_scenario(name, Path(folder) / name)]
 
 
+def held_out(folder: Path, seed: int) -> list[Path]:
+    return [path for name in HELD_OUT_NETGENERATE for path in write_held_out_scenario(name, Path(folder) / name, seed)]
+
+
 if __name__ == "__main__":
-    for path in main(Path(sys.argv[1]) if len(sys.argv) > 1 else DEFAULT_FOLDER):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folder", nargs="?", type=Path, help=f"output folder (default: {DEFAULT_FOLDER}; "
+                                                             "--held-out needs one)")
+    parser.add_argument("--held-out", action="store_true", help="write the held-out family instead")
+    parser.add_argument("--seed", type=int, default=101, help="--held-out: the seed of the family (default: 101)")
+    args = parser.parse_args()
+    if args.held_out and args.folder is None:
+        parser.error("--held-out needs a folder to write into")
+    for path in held_out(args.folder, args.seed) if args.held_out else main(args.folder or DEFAULT_FOLDER):
         print(f"{path}: {path.stat().st_size:,} bytes")

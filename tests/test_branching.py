@@ -134,7 +134,7 @@ def test_swerve_off_the_road_is_followed_exactly_and_costs_off_road(scenario: Pa
     with CoSim(ScenarioSource.open(scenario), _config()) as sim:
         sim.reset(seed=2)
         states, valid = sim.cav_states()
-        road = road_map(sim, sim.cav_vehicle_classes())
+        road = road_map(sim)
         routes = Routes.from_polylines([sim.route_polyline(v) for v in sim.cav_ids])
         size = np.array([[sim._sizes[v][0], sim._sizes[v][1]] for v in sim.cav_ids])
 

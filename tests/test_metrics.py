@@ -14,6 +14,7 @@ import torch
 from converters.geometry.boxes import box_corners
 from converters.geometry.road_edges import RoadEdgeIndex
 from scorp_sumo.metrics import (
+    AgentRoads,
     KinematicsConfig,
     OffroadMap,
     RewardConfig,
@@ -120,6 +121,32 @@ def test_offroad_boxes_and_road_edges():
     wide = OffroadMap.build(lane, road_edges=edges)
     assert wide.boxes_offroad(boxes[:2]).tolist() == [False, False]
     assert wide.points_offroad(np.array([[50, 5.4], [50, 5.6]])).tolist() == [False, True]
+
+
+def test_each_agent_is_scored_against_the_road_of_its_own_class():
+    """A car lane beside a bike lane: a bicycle on the bike lane is on its road and off the car's, and the other
+    way round, with the candidate dim of the reward (G, A, T, 5) or the steps of an episode (A, S, 5)."""
+    car, bike = OffroadMap.build(shapely.box(0, 0, 100, 3.5)), OffroadMap.build(shapely.box(0, 3.5, 100, 5.0))
+    on_car, on_bike = [50, 1.75, 0, 4.5, 1.8], [50, 4.25, 0, 1.6, 0.65]
+    roads = AgentRoads((car, bike), np.array([0, 1, 0]))  # agents: car, bicycle, car
+    boxes = np.array([[on_car, on_bike, on_bike], [on_car, on_car, on_car]])  # (G=2, A=3, 5)
+    boxes = np.repeat(boxes[:, :, None], 4, axis=2)  # (G, A, T=4, 5)
+    off = roads.boxes_offroad(boxes)  # (G, A, T)
+    assert off[..., 0].tolist() == [[False, False, True], [False, True, False]]
+    assert (off == off[..., :1]).all()
+    valid = np.ones((2, 3, 4), bool)
+    valid[0, 2, 1:] = False
+    assert roads.boxes_offroad(boxes, valid)[0, 2].tolist() == [True, False, False, False]
+    episode = roads.boxes_offroad(boxes[0], valid[0])  # (A, S)
+    np.testing.assert_array_equal(episode, roads.boxes_offroad(boxes, valid)[0])
+    for a, road in enumerate((car, bike, car)):  # the same answer as each agent's own map
+        np.testing.assert_array_equal(off[:, a], road.boxes_offroad(boxes[:, a]))
+    one = AgentRoads((car,), np.zeros(3, np.int64))
+    np.testing.assert_array_equal(one.boxes_offroad(boxes), car.boxes_offroad(boxes))
+    with pytest.raises(ValueError, match="A=3"):
+        roads.boxes_offroad(boxes[:, :2])
+    with pytest.raises(ValueError, match="indices into the 2 maps"):
+        AgentRoads((car, bike), np.array([0, 2]))
 
 
 def test_projection_equals_brute_force_and_torch():

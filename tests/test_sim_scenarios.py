@@ -5,20 +5,23 @@ from __future__ import annotations
 
 import math
 import shutil
+import subprocess
 from pathlib import Path
 
 import libsumo
 import numpy as np
 import pytest
 import shapely
+import sumo
 import sumolib
 
 from converters.bundle_format import DISPOSITIONS
 from converters.convert import Configs, convert_all
 from converters.geometry.drivable import drivable_area
-from scorp_sumo.metrics import box_overlap, episode_metrics
+from scorp_sumo.evaluate.closed_loop import score_episode
+from scorp_sumo.metrics import OffroadMap, box_overlap, episode_metrics
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, SimulationError
-from scorp_sumo.sim.env import stack_snapshots
+from scorp_sumo.sim.env import road_map, stack_snapshots
 
 from conftest import BUNDLED_WOMD, ROOT
 
@@ -115,18 +118,18 @@ def test_gui_only_options_are_left_out_with_a_note(tmp_path: Path) -> None:
     assert note in runs[1][3]  # the note is in the episode log too
 
 
-def test_plain_sumocfg_default_picks_a_few_cavs_near_the_centre_and_leaves_background() -> None:
+def test_plain_sumocfg_default_picks_a_few_cars_near_the_centre_and_leaves_background() -> None:
     with CoSim(ScenarioSource.open(GRID / "grid_actuated.sumocfg"), SimConfig(start_time=40.0)) as sim:
         sim.reset()
-        present = list(libsumo.vehicle.getIDList())
+        present = [v for v in libsumo.vehicle.getIDList() if libsumo.vehicle.getVehicleClass(v) == "passenger"]
         assert len(present) > 5 and len(sim.cav_ids) == 4
         (x0, y0), (x1, y1) = sim.net.getBBoxXY()
         d = {v: math.dist(libsumo.vehicle.getPosition(v), ((x0 + x1) / 2, (y0 + y1) / 2)) for v in present}
         assert set(sim.cav_ids) == set(sorted(present, key=d.get)[:4])
         assert "nearest the network centre" in sim.selection_note and sim.selection_note in sim.log_file.read_text()
         assert all(v in sim.selection_note for v in sim.cav_ids)
-    with CoSim(ScenarioSource.open(GRID / "grid_actuated.sumocfg"), SimConfig(start_time=40.0,
-                                                                             cav_selection="all")) as sim:
+    everyone = SimConfig(start_time=40.0, cav_selection="all", cav_classes="all")
+    with CoSim(ScenarioSource.open(GRID / "grid_actuated.sumocfg"), everyone) as sim:
         sim.reset()
         assert len(sim.cav_ids) == len(libsumo.vehicle.getIDList()) - 1  # never everyone
 
@@ -253,3 +256,114 @@ def test_a_disposed_simulation_leaves_no_temporary_log_and_a_given_log_dir_stays
     with CoSim(ScenarioSource.open(cfg), SimConfig(start_time=20.0, log_dir=str(tmp_path / "logs"))) as sim:
         sim.reset()
     assert (tmp_path / "logs" / "sumo.log").is_file()
+
+
+def classes_of(ids: tuple[str, ...]) -> set[str]:
+    return {libsumo.vehicle.getVehicleClass(v) for v in ids}
+
+
+@pytest.mark.parametrize("name", ["grid_actuated", "random_mixed"])
+def test_default_cavs_are_passenger_cars_and_other_classes_on_request(name: str) -> None:
+    cfg = ROOT / "networks" / "sumo" / name / f"{name}.sumocfg"
+    with CoSim(ScenarioSource.open(cfg), SimConfig(start_time=40.0, cav_selection="all")) as sim:
+        sim.reset()
+        others = {v: libsumo.vehicle.getVehicleClass(v) for v in libsumo.vehicle.getIDList() if v not in sim.cav_ids}
+        assert classes_of(sim.cav_ids) == {"passenger"} and set(sim.cav_classes) == {"passenger"}
+        assert {"truck"} <= set(others.values()), "trucks drive in this scenario: the filter has work to do"
+        assert "of the passenger vehicles only (not candidates: " in sim.selection_note
+        assert f"{sum(c == 'truck' for c in others.values())} truck" in sim.selection_note
+        nearest = SimConfig(start_time=40.0, cav_classes="passenger,truck", num_cavs=32)
+        explicit = next(v for v, c in others.items() if c != "passenger" and c != "truck")
+    with CoSim(ScenarioSource.open(cfg), nearest) as sim:
+        sim.reset()
+        assert classes_of(sim.cav_ids) == {"passenger", "truck"}
+        assert tuple(libsumo.vehicle.getVehicleClass(v) for v in sim.cav_ids) == sim.cav_classes
+    with CoSim(ScenarioSource.open(cfg), SimConfig(start_time=40.0, cavs=explicit)) as sim:
+        sim.reset()  # a listed vehicle is controlled whatever its class
+        assert sim.cav_ids == (explicit,) and "passenger vehicles only" not in sim.selection_note
+    with CoSim(ScenarioSource.open(cfg), SimConfig(start_time=40.0, cav_selection="all", cav_classes="all")) as sim:
+        sim.reset()
+        assert len(classes_of(sim.cav_ids)) > 2 and "vehicles only" not in sim.selection_note
+
+
+def test_an_unknown_cav_class_is_a_clear_error() -> None:
+    with pytest.raises(ValueError, match="cav_classes: bike is no SUMO vehicle class"):
+        SimConfig(cav_classes="passenger,bike")
+    with pytest.raises(ValueError, match="none given"):
+        SimConfig(cav_classes=" , ")
+
+
+@pytest.fixture(scope="module")
+def bike_lanes(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A 2 x 2 grid with a bike lane beside every car lane (netgenerate), cars and bicycles on the same roads."""
+    folder = tmp_path_factory.mktemp("bike-lanes")
+    subprocess.run([str(Path(sumo.SUMO_HOME) / "bin" / "netgenerate"), "--grid", "--grid.number", "2",
+                    "--grid.length", "60", "--bikelanes.guess", "true", "--no-turnarounds", "true",
+                    "-o", str(folder / "bikes.net.xml")], check=True, capture_output=True)
+    trips = "".join(f'    <trip id="{kind}{i}" type="{kind}" depart="{i}" from="A0A1" to="B1B0"/>\n'
+                    for i in range(3) for kind in ("car", "bike"))
+    (folder / "bikes.rou.xml").write_text(
+        '<routes>\n    <vType id="car" vClass="passenger"/>\n    <vType id="bike" vClass="bicycle"/>\n'
+        f"{trips}</routes>\n")
+    (folder / "bikes.sumocfg").write_text(
+        '<configuration>\n  <input>\n    <net-file value="bikes.net.xml"/>\n    <route-files value="bikes.rou.xml"/>\n'
+        "  </input>\n</configuration>\n")
+    return folder / "bikes.sumocfg"
+
+
+def test_bike_lanes_are_road_for_bicycles_only(bike_lanes: Path) -> None:
+    net = sumolib.net.readNet(str(bike_lanes.with_name("bikes.net.xml")), withInternal=True)
+    bike, car = (next(lane for lane in net.getEdge("A0A1").getLanes() if lane.allows(v) and not lane.allows(w))
+                 for v, w in (("bicycle", "passenger"), ("passenger", "bicycle")))
+    mid = [shapely.Point(sumolib.geomhelper.positionAtShapeOffset(lane.getShape(), lane.getLength() / 2))
+           for lane in (bike, car)]
+    cars, bikes = drivable_area(net), drivable_area(net, ("bicycle",))
+    both = drivable_area(net, ("passenger", "bicycle"))
+    assert cars.covers(mid[1]) and not cars.covers(mid[0])
+    assert bikes.covers(mid[0]) and not bikes.covers(mid[1])
+    assert both.covers(mid[0]) and both.covers(mid[1])
+    with pytest.raises(ValueError, match="no vehicle class"):
+        drivable_area(net, ())
+
+
+def test_a_bicycle_cav_is_scored_against_the_bike_lanes_and_a_car_against_the_car_lanes(bike_lanes: Path) -> None:
+    config = SimConfig(start_time=3.0, episode_seconds=6.0, cav_selection="all", cav_classes="all")
+    with CoSim(ScenarioSource.open(bike_lanes), config) as sim:
+        sim.reset(seed=0)
+        assert set(sim.cav_classes) == {"passenger", "bicycle"}
+        sim.hand_back_cavs()  # SUMO drives them, on their own lanes
+        snaps = [sim.snapshot(), *sim.execute(None, config.episode_steps)]
+        metrics = score_episode(sim, snaps)
+        assert metrics.values["OR"] == 0.0
+        road = road_map(sim)
+        ctrl, _, valid, *_ = stack_snapshots(snaps)
+        bicycles = np.array([c == "bicycle" for c in sim.cav_classes])
+        assert valid[bicycles].any() and valid[~bicycles].any()
+        # Against the other class's lanes each of them is off the road.
+        car_map, bike_map = (road.maps[road.rows[np.flatnonzero(bicycles == b)[0]]] for b in (False, True))
+        assert car_map.boxes_offroad(ctrl[bicycles], valid[bicycles]).any(axis=-1).all()
+        assert bike_map.boxes_offroad(ctrl[~bicycles], valid[~bicycles]).any(axis=-1).all()
+    with CoSim(ScenarioSource.open(bike_lanes), SimConfig(start_time=3.0, cav_selection="all")) as sim:
+        sim.reset(seed=0)
+        assert set(sim.cav_classes) == {"passenger"}
+
+
+def test_evaluation_scores_with_the_environments_road_and_a_bundles_road_edges(real_bundle: Path) -> None:
+    """The real record's logged vehicles replaying their own log are on the road: inside its WOMD road edges,
+    though not always inside the SUMO lanes (WOMD lanes are narrower than the paved road)."""
+    from scorp_sumo.evaluate.closed_loop import EpisodeTrace, drive_episode
+    from scorp_sumo.sim.env import EnvConfig, ScorpEnv
+
+    env = ScorpEnv(real_bundle, EnvConfig(sim=SimConfig(cav_selection="all", episode_seconds=4.0)))
+    try:
+        env.reset(seed=0)
+        trace = EpisodeTrace()
+        metrics = drive_episode(env.sim, "log", None, 0, trace=trace)
+        road = road_map(env.sim)
+        assert road.maps == env.road.maps and road.maps[0].road_edges is not None  # one builder, cached
+        assert metrics.values["OR"] == 0.0
+        ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(trace.snapshots)
+        lanes_only = OffroadMap.build(drivable_area(env.sim.net))
+        assert episode_metrics(ctrl, speed, valid, bg, bg_valid, lanes_only, ctrl[..., :2], valid).values["OR"] > 0
+    finally:
+        env.close()

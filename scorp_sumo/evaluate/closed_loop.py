@@ -15,28 +15,15 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from converters.geometry.drivable import drivable_area
-from scorp_sumo.metrics import EpisodeMetrics, OffroadMap, episode_metrics
+from scorp_sumo.metrics import EpisodeMetrics, episode_metrics
 from scorp_sumo.planner import Planner
 from scorp_sumo.roadmap import RoadMap
 from scorp_sumo.scene import build_context, cav_plans
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, Snapshot
-from scorp_sumo.sim.env import stack_snapshots
+from scorp_sumo.sim.env import network_cached, road_map, stack_snapshots
 from scorp_sumo.train.data import scene_config
 
 DRIVERS = ("planner", "cv", "log", "sumo")
-
-# Per process: what an episode needs of a scenario's network beside the simulation (built once a network).
-_NETWORK_CACHE: dict[tuple[str, str], OffroadMap | RoadMap] = {}
-
-
-def _cached(sim: CoSim, what: str, build):
-    key = (str(sim.source.net), what)
-    if key not in _NETWORK_CACHE:
-        if len(_NETWORK_CACHE) > 64:  # a long evaluation over many networks: keep the memory bounded
-            _NETWORK_CACHE.clear()
-        _NETWORK_CACHE[key] = build()
-    return _NETWORK_CACHE[key]
 
 
 def constant_velocity_plan(current: np.ndarray, steps: int, dt: float) -> np.ndarray:
@@ -92,7 +79,7 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
     if planner is not None and driver == "planner":
         cfg = planner.config
         scene = scene_config(cfg)
-        roadmap = sim.roadmap if config.polyline_points == cfg.num_points else _cached(
+        roadmap = sim.roadmap if config.polyline_points == cfg.num_points else network_cached(
             sim, f"roadmap{cfg.num_points}", lambda: RoadMap.from_net(sim.net, width=cfg.num_points))
         generator = torch.Generator().manual_seed(seed)
     if driver == "sumo":
@@ -123,8 +110,9 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
 
 def score_episode(sim: CoSim, snaps: list[Snapshot]) -> EpisodeMetrics:
     """The metrics of an episode of ``sim`` from its snapshots (index 0 the start, one per step after it),
-    however the CAVs were driven: off-road against the network's drivable area, ADE against the reference."""
-    road = _cached(sim, "offroad", lambda: OffroadMap.build(drivable_area(sim.net)))
+    however the CAVs were driven: off-road against each CAV's road (`scorp_sumo.sim.env.road_map`, as the reward
+    has it), ADE against the reference."""
+    road = road_map(sim)
     ref, ref_valid = sim.reference
     s = len(snaps)
     ctrl, speed, valid, bg, bg_valid, _ = stack_snapshots(snaps)

@@ -9,7 +9,14 @@ from scorp_sumo.metrics.episode import (
     format_aggregate,
     pooled,
 )
-from scorp_sumo.metrics.geometry import OffroadMap, box_overlap, cross_overlap, overlaps_any, pairwise_overlap
+from scorp_sumo.metrics.geometry import (
+    AgentRoads,
+    OffroadMap,
+    box_overlap,
+    cross_overlap,
+    overlaps_any,
+    pairwise_overlap,
+)
 from scorp_sumo.metrics.motion import (
     KinematicsConfig,
     Routes,
@@ -22,8 +29,8 @@ from scorp_sumo.metrics.motion import (
 from scorp_sumo.metrics.reward import TERMS, Reward, RewardConfig, fast_planning_reward, planning_reward
 
 __all__ = [
-    "METRICS", "TERMS", "UNITS", "EpisodeMetrics", "KinematicsConfig", "OffroadMap", "Reward", "RewardConfig", "Routes",
-    "aggregate", "box_overlap", "constant_velocity", "cross_overlap", "episode_metrics", "fast_planning_reward",
-    "format_aggregate", "infeasible_steps", "kinematics", "overlaps_any", "pairwise_overlap", "planning_reward",
-    "pooled", "progress_steps", "wrap_angle",
+    "METRICS", "TERMS", "UNITS", "AgentRoads", "EpisodeMetrics", "KinematicsConfig", "OffroadMap", "Reward",
+    "RewardConfig", "Routes", "aggregate", "box_overlap", "constant_velocity", "cross_overlap", "episode_metrics",
+    "fast_planning_reward", "format_aggregate", "infeasible_steps", "kinematics", "overlaps_any", "pairwise_overlap",
+    "planning_reward", "pooled", "progress_steps", "wrap_angle",
 ]

@@ -301,3 +301,34 @@ class OffroadMap:
         out = np.zeros(boxes.shape[:-1], bool)
         out[valid] = self.points_offroad(corners[valid]).any(axis=-1)
         return out
+
+
+@dataclass(frozen=True)
+class AgentRoads:
+    """Off-road per controlled agent, each against the road of its own vehicle class: agent row a against
+    ``maps[rows[a]]`` (a bicycle against the bike lanes, a car against the car lanes). It answers
+    `boxes_offroad` like an `OffroadMap`, with the agent axis third from last of the boxes."""
+
+    maps: tuple[OffroadMap, ...]
+    rows: np.ndarray  # (A,) int: which map each agent row is scored against
+
+    def __post_init__(self) -> None:
+        rows = np.asarray(self.rows)
+        if rows.ndim != 1 or (len(rows) and (rows.min() < 0 or rows.max() >= len(self.maps))):
+            raise ValueError(f"AgentRoads: rows must be (A,) indices into the {len(self.maps)} maps, got {rows}")
+
+    def boxes_offroad(self, boxes: np.ndarray, valid: np.ndarray | None = None) -> np.ndarray:
+        """(..., A, T, 5) boxes, (..., A, T) validity → (..., A, T) bool: some corner is off agent a's road (False
+        where invalid)."""
+        boxes = np.asarray(boxes, np.float64)
+        if boxes.ndim < 3 or boxes.shape[-3] != len(self.rows):
+            raise ValueError(f"AgentRoads.boxes_offroad: boxes must be (..., A={len(self.rows)}, T, 5), "
+                             f"got {boxes.shape}")
+        if len(self.maps) == 1:
+            return self.maps[0].boxes_offroad(boxes, valid)
+        valid = np.broadcast_to(True if valid is None else np.asarray(valid, bool), boxes.shape[:-1])
+        out = np.zeros(boxes.shape[:-1], bool)
+        for k, road in enumerate(self.maps):
+            rows = np.flatnonzero(np.asarray(self.rows) == k)
+            out[..., rows, :] = road.boxes_offroad(boxes[..., rows, :, :], valid[..., rows, :])
+        return out

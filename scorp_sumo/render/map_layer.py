@@ -1,6 +1,7 @@
 """What a picture shows of a scenario's roads, in SUMO coordinates, built once per scenario.
 
-From the SUMO network: the drivable area (lanes open to cars and junction shapes), sidewalks, lane centre
+From the SUMO network: the drivable area of cars (`converters.geometry.drivable`, as the passenger CAVs are
+scored: lanes open to cars, the joins between them, junctions without holes), sidewalks, lane centre
 lines, pedestrian crossings and, per traffic-light link, the stop-line segment its state colours. From a
 converted bundle also the logged map's road edges and crosswalks (what WOMD drew, beside what SUMO built).
 """

@@ -36,7 +36,7 @@ from scorp_sumo.sim.background import BACKGROUNDS, LogGuidance
 from scorp_sumo.sim.fork import ForkError, available_cpus, fork_map
 from scorp_sumo.sim.poses import from_sumo, to_sumo
 from scorp_sumo.sim.replay import LogReplay
-from scorp_sumo.sim.selection import CAV_SELECTIONS, choose_cavs
+from scorp_sumo.sim.selection import CAV_SELECTIONS, choose_cavs, parse_cav_classes
 from scorp_sumo.sim.source import ScenarioSource
 from scorp_sumo.sim.sumo_log import SimulationError, SumoLog
 
@@ -70,6 +70,9 @@ class SimConfig:
     cavs: str = field(default="", metadata={
         "help": "comma-separated SUMO vehicle ids to control instead of --cav-selection (those present at the start)"})
     max_cavs: int = field(default=32, metadata={"help": "at most this many CAVs (the planner's N_a)"})
+    cav_classes: str = field(default="passenger", metadata={
+        "help": "SUMO vehicle classes the CAVs are chosen from, comma-separated (e.g. passenger,truck,bicycle), "
+                "or all; each CAV is scored off-road against the lanes of its own class. --cavs is not filtered"})
     area_radius_m: float = field(default=120.0, metadata={
         "help": "background agents within this distance of any CAV are part of the reported state"})
     start_time: float = field(default=20.0, metadata={
@@ -95,6 +98,7 @@ class SimConfig:
             raise ValueError(f"SimConfig.background must be one of {BACKGROUNDS}, got {self.background!r}")
         if self.cav_selection not in CAV_SELECTIONS:
             raise ValueError(f"SimConfig.cav_selection must be one of {CAV_SELECTIONS}, got {self.cav_selection!r}")
+        parse_cav_classes(self.cav_classes)  # a clear error for an unknown class
         if self.polyline_points < 2:
             raise ValueError(f"SimConfig.polyline_points must be >= 2, got {self.polyline_points}")
         if self.max_cavs < 1 or self.num_cavs < 1 or self.cav_radius_m <= 0 or self.area_radius_m <= 0:
@@ -257,7 +261,7 @@ class CoSim:
                 self._advance()
             self.cav_ids, how = self._choose_cavs()
             if not self.cav_ids:
-                raise SimulationError(f"{self.source.name}: no vehicle to control at t={self.time:.1f} s")
+                raise SimulationError(f"{self.source.name}: no vehicle to control at t={self.time:.1f} s ({how})")
             self._own_cavs()
             left = sum(v not in self._cav_set and v not in self._replay.in_sumo for v in libsumo.vehicle.getIDList())
         self.selection_note = (f"{len(self.cav_ids)} CAVs at t={self.time:.1f} s, {how}: {', '.join(self.cav_ids)}; "
@@ -277,6 +281,7 @@ class CoSim:
         self._cav_speed = np.full(len(ids), np.nan)
         self._gone = np.zeros(len(ids), bool)  # lost CAVs, as a mask
         self._anchor = [(0.0, 0.0, -1.0)] * len(ids)  # x, y, slack: see _drop_cavs_off_the_network
+        self.cav_classes: tuple[str, ...] = ()  # each CAV's SUMO vehicle class, set once they are owned
 
     @property
     def lost_cavs(self) -> dict[str, str]:
@@ -470,15 +475,18 @@ class CoSim:
                          else 3 for i in np.flatnonzero(t.sumo_id != "")}
         explicit = tuple(v for v in cfg.cavs.split(",") if v)
         return choose_cavs(cfg.cav_selection, present, xy, role_rank=role_rank, centre=self._centre,
-                           num_cavs=cfg.num_cavs, radius_m=cfg.cav_radius_m, max_cavs=cfg.max_cavs, explicit=explicit)
+                           num_cavs=cfg.num_cavs, radius_m=cfg.cav_radius_m, max_cavs=cfg.max_cavs, explicit=explicit,
+                           vclasses=[libsumo.vehicle.getVehicleClass(v) for v in present],
+                           allowed=parse_cav_classes(cfg.cav_classes))
 
     def _own_cavs(self) -> None:
-        """SUMO's own speed and lane-change logic off for the CAVs."""
+        """SUMO's own speed and lane-change logic off for the CAVs; their sizes and vehicle classes."""
         for vid in self.cav_ids:
             libsumo.vehicle.setSpeedMode(vid, 0)
             libsumo.vehicle.setLaneChangeMode(vid, 0)
             self._size(vid)
         self._cav_length = np.array([self._sizes[v][0] for v in self.cav_ids])
+        self.cav_classes = tuple(libsumo.vehicle.getVehicleClass(v) for v in self.cav_ids)
 
     def hand_back_cavs(self) -> None:
         """SUMO's own driver model drives the CAVs from now on (the `sumo` baseline of an evaluation): its speed
@@ -489,11 +497,6 @@ class CoSim:
             for vid in self.cav_ids:
                 if vid not in self._lost:
                     self._background.restore_driver(vid)
-
-    def cav_vehicle_classes(self) -> tuple[str, ...]:
-        """The SUMO vehicle classes among the CAVs (what their drivable area is made of), sorted."""
-        with self._sumo("SUMO error while reading the CAVs"):
-            return tuple(sorted({libsumo.vehicle.getVehicleClass(v) for v in self.cav_ids if v not in self._lost}))
 
     def route_polyline(self, vid: str) -> np.ndarray:
         """(P, 2) centre line of a vehicle's SUMO route from its current lane on, junction lanes included."""

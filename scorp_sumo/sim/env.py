@@ -15,16 +15,20 @@ replanning period). The reward is the paper's dense planning reward R_ENV
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TypeVar
 
 import numpy as np
 
 from converters.geometry.drivable import drivable_area
 from converters.geometry.road_edges import RoadEdgeIndex
-from scorp_sumo.metrics import OffroadMap, Reward, RewardConfig, Routes, planning_reward
+from scorp_sumo.metrics import AgentRoads, OffroadMap, Reward, RewardConfig, Routes, planning_reward
 from scorp_sumo.scene import SceneConfig, SceneContext, build_context, select_agents
 from scorp_sumo.sim.cosim import BranchResult, CoSim, ScenarioSource, SimConfig, Snapshot
+
+T = TypeVar("T")
 
 
 @dataclass(frozen=True)
@@ -54,8 +58,7 @@ class ScorpEnv:
             source = scenario if isinstance(scenario, ScenarioSource) else ScenarioSource.open(scenario)
             self.sim = CoSim(source, config.sim)
         self._owns_sim = not isinstance(scenario, CoSim)
-        self.road: OffroadMap | None = None  # built at the first reset, for the CAVs' vehicle classes
-        self._road_classes: tuple[str, ...] = ()
+        self.road: AgentRoads | None = None  # at every reset: each CAV against its vehicle class's road
         self.routes: Routes | None = None
         self._start = 0.0
         self._last: Snapshot | None = None
@@ -90,9 +93,7 @@ class ScorpEnv:
         del options  # no reset options yet; accepted for the Gymnasium signature
         snap = self.sim.reset(seed)
         self.routes = Routes.from_polylines([self.sim.route_polyline(v) for v in self.sim.cav_ids])
-        classes = self.sim.cav_vehicle_classes()
-        if self.road is None or classes != self._road_classes:
-            self.road, self._road_classes = road_map(self.sim, classes), classes
+        self.road = road_map(self.sim)
         self._start, self._last = snap.time, snap
         return self.observe(snap), self._info(snap, [], {})
 
@@ -130,16 +131,39 @@ class ScorpEnv:
             self.sim.close()
 
 
-def road_map(sim: CoSim, vclasses: tuple[str, ...]) -> OffroadMap:
-    """Where the CAVs may drive: the SUMO lanes their vehicle classes may use and the junctions, plus the WOMD
-    road edges where the scenario has them."""
+# Per process: what an episode needs of a scenario's network beside the simulation, built once a network.
+_NETWORK_CACHE: dict[tuple[str, str, str], Any] = {}
+_MAX_CACHED = 64
+
+
+def network_cached(sim: CoSim, what: str, build: Callable[[], T]) -> T:
+    """``build()`` once per process for the scenario and network of ``sim`` and ``what``, then from memory."""
+    key = (str(sim.source.path), str(sim.source.net), what)
+    if key not in _NETWORK_CACHE:
+        if len(_NETWORK_CACHE) >= _MAX_CACHED:  # a long evaluation over many networks: keep the memory bounded
+            _NETWORK_CACHE.clear()
+        _NETWORK_CACHE[key] = build()
+    return _NETWORK_CACHE[key]
+
+
+def road_map(sim: CoSim) -> AgentRoads:
+    """Where each CAV of ``sim`` (after its reset) may drive, for the reward, the environment and the evaluation
+    alike: `converters.geometry.drivable.drivable_area` for the CAV's own SUMO vehicle class (its lanes, the
+    joins between them and the junctions, without holes), widened by the WOMD road edges where the scenario
+    has them; each class's map is built once a network (up to ~0.3 s)."""
+    classes = sorted(set(sim.cav_classes))
+    return AgentRoads(tuple(network_cached(sim, f"road:{c}", lambda c=c: _class_road(sim, c)) for c in classes),
+                      np.array([classes.index(c) for c in sim.cav_classes], np.int64))
+
+
+def _class_road(sim: CoSim, vclass: str) -> OffroadMap:
     bundle = sim.source.bundle
     edges = bundle.map.polylines("road_edge") if bundle else []
-    return OffroadMap.build(drivable_area(sim.net, vclasses),
+    return OffroadMap.build(drivable_area(sim.net, (vclass,)),
                             road_edges=RoadEdgeIndex.from_polylines(edges) if edges else None)
 
 
-def branch_reward(result: BranchResult, routes: Routes, road: OffroadMap | None, config: RewardConfig) -> Reward:
+def branch_reward(result: BranchResult, routes: Routes, road: AgentRoads | None, config: RewardConfig) -> Reward:
     """R_ENV of each branch candidate over its horizon, the background as SUMO drove it in that candidate."""
     g, a, t, _ = result.cav.shape
     boxes = np.concatenate([result.cav[..., :3], np.broadcast_to(result.cav_size[None, :, None], (g, a, t, 2))], -1)
@@ -166,7 +190,7 @@ def stack_snapshots(snaps: list[Snapshot]) -> tuple[np.ndarray, ...]:
     return ctrl_boxes, ctrl_speed, ctrl_valid, bg_boxes, bg_valid, tuple(column)
 
 
-def chunk_reward(snaps: list[Snapshot], routes: Routes, road: OffroadMap | None, config: RewardConfig) -> Reward:
+def chunk_reward(snaps: list[Snapshot], routes: Routes, road: AgentRoads | None, config: RewardConfig) -> Reward:
     """R_ENV of the CAVs over consecutive snapshots (the first one is the state before the chunk)."""
     ctrl_boxes, ctrl_speed, ctrl_valid, bg_boxes, bg_valid, _ = stack_snapshots(snaps)
     return planning_reward(ctrl_boxes[None], ctrl_speed[None], ctrl_valid[None], bg_boxes[None], bg_valid[None],
