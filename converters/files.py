@@ -80,21 +80,30 @@ def owner(folder: Path) -> str | None:
     return data.get("tool") if isinstance(data, dict) and isinstance(data.get("tool"), str) else None
 
 
-def claim_folder(folder: str | os.PathLike[str], tool: str) -> Path:
-    """``folder`` as the output folder of ``tool`` (e.g. "scorp evaluate"): created where missing; an existing
-    one must be empty or hold a config.json that ``tool`` wrote (its earlier run, to resume or redo), else
-    `OutputError`: a user's files are never overwritten nor removed. Checked writable here, before any work.
-    The tool writes its config.json (with ``"tool": tool``) once it has claimed the folder."""
+def check_folder(folder: str | os.PathLike[str], tool: str) -> Path:
+    """`claim_folder`'s refusals, without creating or writing anything: for a tool that checks its output
+    folder first and claims it only once its other inputs are found good (so a bad input leaves nothing)."""
     folder = Path(folder)
     for above in (folder, *folder.parents):
         if above.exists():
             if not above.is_dir():
-                raise OutputError(f"{folder}: {above} is a file, not a folder")
+                raise OutputError(f"{folder}: {'a file' if above == folder else f'{above} is a file'}, not a folder")
+            if not os.access(above, os.W_OK | os.X_OK):
+                raise OutputError(f"{folder}: cannot write there ({above} is not writable)")
             break
     if folder.is_dir() and any(folder.iterdir()) and owner(folder) != tool:
         found = owner(folder)
         whose = f"another tool's output ({found})" if found else f"files that {tool} did not write"
         raise OutputError(f"{folder}: holds {whose}; name a new or empty folder")
+    return folder
+
+
+def claim_folder(folder: str | os.PathLike[str], tool: str) -> Path:
+    """``folder`` as the output folder of ``tool`` (e.g. "scorp evaluate"): created where missing; an existing
+    one must be empty or hold a config.json that ``tool`` wrote (its earlier run, to resume or redo), else
+    `OutputError`: a user's files are never overwritten nor removed. Checked writable here, before any work.
+    The tool writes its config.json (with ``"tool": tool``) once it has claimed the folder."""
+    folder = check_folder(folder, tool)
     try:
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.NamedTemporaryFile(dir=folder, prefix=".write-test."):

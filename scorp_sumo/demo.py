@@ -19,6 +19,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from converters.files import OutputError
 from scorp_sumo.config import add_config_arguments, config_from_args
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -94,7 +95,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     tick = time.perf_counter()
     try:
         outputs = run_demo(config)
-    except (ValueError, RuntimeError) as err:
+    except (ValueError, RuntimeError, OutputError) as err:
         print(f"scorp demo: error: {err}", file=sys.stderr)
         return 1
     print(f"\nscorp demo done in {time.perf_counter() - tick:.0f} s:")

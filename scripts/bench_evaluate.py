@@ -36,7 +36,7 @@ def main() -> None:
         timings = {}
         for workers in args.workers:
             config = EvaluateConfig(planner=planners, scenarios=tuple(scenarios), out=f"{tmp}/out{workers}",
-                                    seeds=args.seeds, workers=workers)
+                                    seeds=args.seeds, workers=workers, calibration=False)
             start = time.perf_counter()
             results = evaluate(config, SimConfig(episode_seconds=args.episode_seconds), progress=False)
             seconds = time.perf_counter() - start

@@ -52,3 +52,33 @@ def one_thread():
     torch.set_num_threads(1)
     yield
     torch.set_num_threads(threads)
+
+
+@pytest.fixture
+def unwritable_folder(tmp_path: Path):
+    """An existing folder nobody can create files in, this user included: read-only by its mode, or, for root
+    (whom modes do not stop), immutable (chattr +i). Fails where neither holds, rather than passing untested."""
+    import os
+    import shutil
+    import subprocess
+
+    folder = tmp_path / "read-only"
+    folder.mkdir()
+    immutable = os.geteuid() == 0 and shutil.which("chattr") is not None
+    if immutable:
+        subprocess.run(["chattr", "+i", str(folder)], check=True, capture_output=True)
+    else:
+        folder.chmod(0o500)
+    try:
+        try:
+            (folder / "probe").touch()
+        except OSError:
+            pass
+        else:
+            pytest.fail(f"{folder}: could not make it unwritable for this user")
+        yield folder
+    finally:
+        if immutable:
+            subprocess.run(["chattr", "-i", str(folder)], check=True, capture_output=True)
+        else:
+            folder.chmod(0o700)

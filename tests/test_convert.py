@@ -5,7 +5,6 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import json
-import os
 import shutil
 from pathlib import Path
 
@@ -266,16 +265,10 @@ def test_failure_mid_way_leaves_no_half_bundle(tmp_path: Path, monkeypatch: pyte
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root can write into read-only folders")
-def test_unwritable_output_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    out = tmp_path / "ro"
-    out.mkdir()
-    out.chmod(0o500)
-    try:
-        assert main(["convert", str(BUNDLED_WOMD / "t_junction.tfrecord"), "--out", str(out)]) == 1
-        assert "cannot write there" in capsys.readouterr().err
-    finally:
-        out.chmod(0o700)
+def test_unwritable_output_folder(unwritable_folder: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["convert", str(BUNDLED_WOMD / "t_junction.tfrecord"), "--out", str(unwritable_folder)]) == 1
+    assert "cannot write there" in capsys.readouterr().err
+    assert list(unwritable_folder.iterdir()) == []
 
 
 @pytest.mark.parametrize("where", ["file", "file/below"])

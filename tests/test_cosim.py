@@ -189,8 +189,9 @@ def _episode(sim: CoSim, job: Job) -> dict:
     sim.reset(job.seed)
     if job.option("die"):
         os.kill(os.getpid(), signal.SIGKILL)
-    if job.option("clash"):
-        libsumo.vehicle.add(sim.cav_ids[0], libsumo.vehicle.getRouteID(sim.cav_ids[0]))
+    if job.option("clash"):  # a SUMO error, raised as the co-simulation raises every one: a SimulationError
+        with sim._sumo("adding a vehicle that exists"):
+            libsumo.vehicle.add(sim.cav_ids[0], libsumo.vehicle.getRouteID(sim.cav_ids[0]))
     states, _ = sim.cav_states()
     snaps = sim.execute(np.repeat(states[:, None], 10, axis=1))
     return {"pid": os.getpid(), "time": snaps[-1].time, "cavs": len(sim.cav_ids)}
@@ -205,7 +206,7 @@ def test_worker_pool_replaces_dead_workers_and_survives_sumo_errors(bundles: dic
         results = {r.job.seed: r for r in pool.run(_episode, jobs)}
         assert sorted(results) == [0, 1, 2, 3, 4]
         assert not results[1].ok and "died" in results[1].error and pool.replaced == 1
-        assert not results[2].ok and results[2].error.startswith("TraCIException") and "\n" not in results[2].error
+        assert not results[2].ok and results[2].error.startswith("SimulationError") and "\n" not in results[2].error
         assert all(results[s].ok for s in (0, 3, 4))
         assert set(pool.pids) != first_pids
         # The worker that saw the SUMO error goes on: everything still runs on the pool.

@@ -149,17 +149,20 @@ def test_pooled_metrics_weigh_episodes_by_their_agents_and_steps() -> None:
     from scorp_sumo.evaluate.table import summarise
     from scorp_sumo.metrics import pooled
 
-    one = {"CR": (1.0, 4), "OR": (0.0, 4), "AS": (40.0, 10), "ADE": (5.0, 10), "Kin": (0.0, 9)}
-    two = {"CR": (0.0, 1), "OR": (math.nan, 0), "AS": (10.0, 10), "ADE": (1.0, 10), "Kin": (3.0, 9)}
+    one = {"CR": (1.0, 4), "OR": (0.0, 4), "AS": (40.0, 10), "ADE": (5.0, 10), "Kin": (0.0, 9),
+           "CR_step": (3.0, 10), "OR_step": (0.0, 10)}
+    two = {"CR": (0.0, 1), "OR": (math.nan, 0), "AS": (10.0, 10), "ADE": (1.0, 10), "Kin": (3.0, 9),
+           "CR_step": (0.0, 10), "OR_step": (math.nan, 0)}
     got = pooled([one, two])
     assert got["CR"] == pytest.approx(20.0) and got["OR"] == 0.0 and got["AS"] == 2.5
     assert got["ADE"] == pytest.approx(0.3) and got["Kin"] == pytest.approx(100 * 3 / 18)
-    assert math.isnan(pooled([two])["OR"])
-    rows = [{"planner": "p", "seed": s, "status": "ok", "counts": c} for s, c in ((0, one), (1, two))]
-    rows.append({"planner": "p", "seed": 1, "status": "failed", "counts": {}})
+    assert got["CR_step"] == pytest.approx(15.0) and got["OR_step"] == 0.0
+    assert math.isnan(pooled([two])["OR"]) and math.isnan(pooled([two])["OR_step"])
+    rows = [{"planner": "p", "scenario": "a", "seed": s, "status": "ok", "counts": c} for s, c in ((0, one), (1, two))]
+    rows.append({"planner": "p", "scenario": "b", "seed": 1, "status": "failed", "counts": {}})
     (summary,) = summarise(rows, ["p"], [0, 1])
     assert summary["metrics"]["CR"] == pytest.approx((12.5, math.sqrt(2 * 12.5**2)))  # seeds 25 % and 0 %
-    assert summary["episodes"] == {"ok": 2, "failed": 1, "skipped": 0}
+    assert summary["episodes"] == {"ok": 2, "failed": 1, "skipped": 0} and summary["compared"] == 2
 
 
 def test_on_the_bundled_scenarios_constant_velocity_fails_more_than_sumo(four_way_bundle: Path, tmp_path: Path) -> None:

@@ -16,14 +16,17 @@ from scorp_sumo.metrics.geometry import OffroadMap, cross_overlap, pairwise_over
 from scorp_sumo.metrics.motion import KinematicsConfig, infeasible_steps
 
 METRICS = ("CR", "OR", "AS", "ADE", "Kin")
-UNITS = {"CR": "%", "OR": "%", "AS": "m/s", "ADE": "m", "Kin": "%"}
+# Beside the paper's per-agent CR and OR, the share of agent-steps in collision / off the road: an episode flag
+# says that an agent met the event once, the step rate how much of its drive the event took.
+STEP_RATES = ("CR_step", "OR_step")
+UNITS = {"CR": "%", "OR": "%", "AS": "m/s", "ADE": "m", "Kin": "%", "CR_step": "%", "OR_step": "%"}
 _PERCENT = {name for name, unit in UNITS.items() if unit == "%"}
 
 
 @dataclass(frozen=True)
 class EpisodeMetrics:
-    values: dict[str, float]  # METRICS → value (NaN where no agent/step qualifies)
-    counts: dict[str, tuple[float, int]]  # METRICS → (numerator, denominator) of the value: see `pooled`
+    values: dict[str, float]  # METRICS and STEP_RATES → value (NaN where no agent/step qualifies)
+    counts: dict[str, tuple[float, int]]  # METRICS and STEP_RATES → (numerator, denominator): see `pooled`
     first_collision: np.ndarray  # (A,) first counted collision step, -1 if none
     first_offroad: np.ndarray  # (A,) first counted off-road step, -1 if none
     counted: np.ndarray  # (A,) bool: controlled agents with at least one valid step
@@ -87,22 +90,27 @@ def episode_metrics(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
         "OR": (float(off.any(axis=-1).sum()), n) if road is not None else (math.nan, 0),
         "AS": (float(speed.sum()), int(speed.size)), "ADE": (float(err.sum()), int(err.size)),
         "Kin": (float(bad.sum()), steps),
+        # Steps of the counted events themselves (pre-existing contact / off-road forgiven as for CR and OR)
+        # over every valid controlled agent-step.
+        "CR_step": (float(collision.sum()), int(speed.size)),
+        "OR_step": (float(off.sum()), int(speed.size)) if road is not None else (math.nan, 0),
     }
     values = {
         "CR": _percent(*counts["CR"]), "OR": or_,
         "AS": float(speed.mean()) if speed.size else math.nan, "ADE": float(err.mean()) if err.size else math.nan,
-        "Kin": _percent(*counts["Kin"]),
+        "Kin": _percent(*counts["Kin"]), "CR_step": _percent(*counts["CR_step"]),
+        "OR_step": _percent(*counts["OR_step"]),
     }
     return EpisodeMetrics(values, counts, first_collision, first_offroad, counted)
 
 
 def pooled(counts: Iterable[dict[str, tuple[float, int]]]) -> dict[str, float]:
-    """METRICS over several episodes taken as one: the agents (CR, OR), steps (AS, ADE) and step pairs (Kin)
-    of all of them in one numerator and denominator, so an episode with more CAVs weighs more (a mean of
-    per-episode percentages would not count agents). NaN where nothing qualifies."""
+    """METRICS and STEP_RATES over several episodes taken as one: the agents (CR, OR), steps (AS, ADE, CR_step,
+    OR_step) and step pairs (Kin) of all of them in one numerator and denominator, so an episode with more CAVs
+    weighs more (a mean of per-episode percentages would not count agents). NaN where nothing qualifies."""
     rows = list(counts)
     out = {}
-    for name in METRICS:
+    for name in (*METRICS, *STEP_RATES):
         num = sum(row[name][0] for row in rows if row[name][1])
         den = sum(row[name][1] for row in rows)
         out[name] = (100.0 if name in _PERCENT else 1.0) * num / den if den else math.nan

@@ -3,9 +3,11 @@
 libsumo holds one simulation per process, so parallelism means processes. The pools share one
 interface: `run(jobs)` spreads episodes over the workers and yields one `EpisodeResult` per job,
 in completion order. An episode is a picklable function ``fn(sim: CoSim, job) -> result`` run in
-the worker against that worker's `CoSim` for the job's scenario. A job that raises is reported
-with its error (the worker goes on); a worker that dies is replaced and its job reported as failed:
-no episode is silently lost. `InlinePool` runs the same jobs in this process.
+the worker against that worker's `CoSim` for the job's scenario. A job whose scenario fails in SUMO
+(`SimulationError`) is reported with its error (the worker goes on); a worker that dies is replaced and
+its job reported as failed: no episode is silently lost. Anything else a job raises is a bug, not a
+result: `run` raises `EpisodeCrash` with the job and the traceback from where it was raised, and the
+run stops. `InlinePool` runs the same jobs in this process.
 
     with WorkerPool(2, SimConfig()) as pool:
         for r in pool.run(fn, [Job("runs/bundles/x", seed=s) for s in range(8)]):
@@ -23,7 +25,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any
 
-from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
+from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig, SimulationError
 
 
 @dataclass(frozen=True)
@@ -45,6 +47,12 @@ class EpisodeResult:
     value: Any = None
     error: str = ""  # one line: what went wrong (the worker's traceback goes to `details`)
     details: str = ""
+    crashed: bool = False  # the job raised something other than SimulationError: `run` raises EpisodeCrash
+
+
+class EpisodeCrash(RuntimeError):
+    """A job raised something other than `SimulationError` (a bug): the message names the job and carries the
+    traceback from the process where it was raised, so the run stops with it instead of counting a failure."""
 
 
 EpisodeFn = Callable[[CoSim, Job], Any]
@@ -69,13 +77,23 @@ class _SimCache:
 
 
 def run_job(cache: _SimCache, fn: EpisodeFn, job: Job) -> EpisodeResult:
-    """Run one episode, turning its failure into a result (shared by both pools)."""
+    """Run one episode, its outcome as a result (shared by every pool): a SUMO failure is a failed episode;
+    anything else comes back as a crash, with the traceback, for `_checked` to raise where the results are read."""
     try:
         sim = cache.get(job.scenario)
         return EpisodeResult(job, True, fn(sim, job))
-    except Exception as err:  # an episode's failure is its result; the worker goes on
+    except Exception as err:  # sent back, not raised: a worker process has no one to raise it to
         first = str(err).splitlines()[0] if str(err) else ""
-        return EpisodeResult(job, False, error=f"{type(err).__name__}: {first}", details=traceback.format_exc())
+        return EpisodeResult(job, False, error=f"{type(err).__name__}: {first}", details=traceback.format_exc(),
+                             crashed=not isinstance(err, SimulationError))
+
+
+def _checked(result: EpisodeResult) -> EpisodeResult:
+    """``result`` as it is, or `EpisodeCrash` where its job crashed."""
+    if result.crashed:
+        raise EpisodeCrash(f"{result.job.scenario} (seed {result.job.seed}, options {dict(result.job.options)}): "
+                           f"{result.error}\n\nTraceback where it was raised:\n{result.details}")
+    return result
 
 
 def _worker_main(conn: Connection, config: SimConfig) -> None:
@@ -137,9 +155,10 @@ class WorkerPool:
                     continue
                 job = busy.pop(slot)
                 try:
-                    yield self._workers[slot][1].recv() if ready in conns else self._died(slot, job)
+                    result = self._workers[slot][1].recv() if ready in conns else self._died(slot, job)
                 except (EOFError, OSError):
-                    yield self._died(slot, job)
+                    result = self._died(slot, job)
+                yield _checked(result)
 
     def _died(self, slot: int, job: Job) -> EpisodeResult:
         proc = self._workers[slot][0]
@@ -185,7 +204,7 @@ class InlinePool:
 
     def run(self, fn: EpisodeFn, jobs: Iterable[Job]) -> Iterator[EpisodeResult]:
         for job in jobs:
-            yield run_job(self._cache, fn, job)
+            yield _checked(run_job(self._cache, fn, job))
 
     def close(self) -> None:
         self._cache.close()
@@ -246,12 +265,13 @@ class RayWorkerPool:
             done, _ = ray.wait(list(busy), num_returns=1)
             slot, job = busy.pop(done[0])
             try:
-                yield ray.get(done[0])
+                result = ray.get(done[0])
             except ray.exceptions.RayActorError as err:
                 self._actors[slot] = self._remote.remote(self.config)
                 self.replaced += 1
-                yield EpisodeResult(job, False, error=f"Ray actor died during the episode ({type(err).__name__}); "
-                                                      "it was replaced")
+                result = EpisodeResult(job, False, error=f"Ray actor died during the episode ({type(err).__name__}); "
+                                                        "it was replaced")
+            yield _checked(result)
 
     def close(self) -> None:
         for actor in self._actors:
