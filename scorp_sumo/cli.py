@@ -8,17 +8,32 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from converters.errors import ConversionError, RecordError
+from converters.files import OutputError, claim_folder
 from scorp_sumo.config import add_config_arguments, config_from_args
 
 
+def _tfrecord_files(paths: list[Path]) -> list[Path]:
+    """The TFRecord files ``paths`` name: files as given, folders by the TFRecord files in them; a path that is
+    neither, or a folder without one, is a one-line error naming it."""
+    from converters.womd.decode import scenario_files
+
+    files = []
+    for path in paths:
+        if not path.exists():
+            raise ConversionError(f"{path}: no such file or folder")
+        found = scenario_files([path])
+        if not found:
+            raise ConversionError(f"{path}: no TFRecord files found (a folder's files need .tfrecord in their name)")
+        files += found
+    return files
+
+
 def _cmd_inspect(args: argparse.Namespace) -> int:
-    from converters.womd.decode import scan_scenarios, scenario_files
+    from converters.womd.decode import scan_scenarios
     from converters.womd.summary import summarize
 
     read = failed = 0
-    for path in scenario_files(args.files):
-        if not path.is_file():
-            raise ConversionError(f"{path}: no such file")
+    for path in _tfrecord_files(args.files):
         for index, item in scan_scenarios(path):
             if isinstance(item, RecordError):
                 failed += 1
@@ -50,19 +65,14 @@ def _cmd_convert(args: argparse.Namespace) -> int:
     from converters.convert import Configs, ConvertConfig, convert_all, jobs, summary_line
     from converters.routes import RouteConfig
     from converters.sumo_net import NetworkConfig
-    from converters.womd.decode import scenario_files
 
     configs = Configs(
         convert=config_from_args(ConvertConfig, args), network=config_from_args(NetworkConfig, args, "net_"),
         agents=config_from_args(AgentConfig, args, "agents_"), routes=config_from_args(RouteConfig, args, "routes_"),
     )
-    paths = scenario_files(args.inputs)
-    missing = [p for p in paths if not p.is_file()]
-    if missing:
-        raise ConversionError(f"{missing[0]}: no such file")
-    if not paths:
-        raise ConversionError(f"{' '.join(map(str, args.inputs))}: no TFRecord files found")
-    args.out.mkdir(parents=True, exist_ok=True)
+    paths = _tfrecord_files(args.inputs)
+    if not args.out.is_dir():  # bundles go beside what a folder holds; a file where the folder must be: one line
+        claim_folder(args.out, "scorp convert")
     total = sum(1 for _ in jobs(paths))
     outcomes = []
     with tqdm(total=total, unit="scenario", desc="convert", disable=None, file=sys.stderr) as bar:
@@ -206,7 +216,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser(command if command in SUBCOMMANDS else "").parse_args(argv)
     try:
         return args.func(args)
-    except (ConversionError, OSError) as err:
+    except (ConversionError, OutputError, OSError) as err:
         print(f"scorp {args.command}: error: {err}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:

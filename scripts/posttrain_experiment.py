@@ -34,8 +34,9 @@ of the variants measured in scorp_sumo/posttrain/update.py).
 --best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
 (what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
-seed 0 and reads each log: the fraction of groups dropped / raw / normalised, the grad-norm maximum and
-median, and the collapse alarms. Figures go to OUT/experiment.json (or OUT/ablation.json).
+seed 0 and reads each log: the fraction of the gate's units (groups, or CAV rows under --credit agent) dropped /
+raw / normalised, the grad-norm maximum and median, and the collapse alarms. Figures go to OUT/experiment.json
+(or OUT/ablation.json). OUT is the script's own (OUT/config.json): a folder holding anything else is refused.
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from converters.files import write_folder, write_json
+from converters.files import MARKER, OutputError, claim_folder, write_folder, write_json, write_text
 from scorp_sumo.evaluate import closed_loop_config, closed_loop_episode, score_episode
 from scorp_sumo.evaluate.run import file_digest
 from scorp_sumo.metrics import aggregate, format_aggregate
@@ -70,6 +71,7 @@ BUNDLED = [ROOT / f"networks/sumo/{n}/{n}.sumocfg"
            for n in ("arterial", "intersection", "merge", "grid_actuated", "random_mixed", "spider_routes")]
 GATES = ("none", "0.00,0.06", "0.03,0.06", "0.03,0.09")
 METRICS = ("CR", "OR", "AS", "ADE")
+TOOL = "scripts/posttrain_experiment.py"  # the name in OUT/config.json
 
 
 def training_data(args: argparse.Namespace, split: dict) -> tuple[list[Path], list[Path], list[Path]]:
@@ -90,10 +92,8 @@ def training_data(args: argparse.Namespace, split: dict) -> tuple[list[Path], li
     if not hard:
         sys.exit(f"{out}: the pre-trained planner collided in none of the {len(windows)} windows; nothing to mine")
     listed = args.out / "mined.txt"
-    tmp = listed.with_suffix(".txt.tmp")
-    tmp.write_text(f"# {len(hard)} of {len(windows)} windows where {args.init} collided, evaluation seed "
-                   f"{args.mine_seed}\n" + "".join(f"{w}\n" for w in hard))
-    tmp.replace(listed)
+    write_text(listed, f"# {len(hard)} of {len(windows)} windows where {args.init} collided, evaluation seed "
+                       f"{args.mine_seed}\n" + "".join(f"{w}\n" for w in hard))
     print(f"mined: {len(hard)} of {len(windows)} training windows with a collision -> {listed}")
     return [listed], hard, networks
 
@@ -111,9 +111,11 @@ def train(out: Path, seed: int, iterations: int, init: Path, data: list[Path], e
     return last
 
 
-def log_rows(run: Path) -> list[dict[str, float]]:
+def log_rows(run: Path) -> list[dict[str, float | str]]:
+    """RUN/log.csv's rows, the numbers as floats (alarm and gate_unit are words)."""
     with (run / "log.csv").open() as f:
-        return [{k: float(v) if k != "alarm" else v for k, v in row.items()} for row in csv.DictReader(f)]
+        return [{k: v if k in ("alarm", "gate_unit") else float(v) for k, v in row.items()}
+                for row in csv.DictReader(f)]
 
 
 def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], seed: int,
@@ -134,17 +136,10 @@ def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], se
         cache[key] = best_of(checkpoint, scenarios, seed, candidates) if candidates else \
             closed_loop(checkpoint, scenarios, seed)
         args.out.mkdir(parents=True, exist_ok=True)
-        write_json_replacing(cache_file, cache)
+        write_json(cache_file, cache)
         print(f"  {checkpoint}{f', best of {candidates}' if candidates else ''}: {len(scenarios)} episodes, "
               f"evaluation seed {seed} ({time.perf_counter() - tick:.0f} s)", flush=True)
     return cache[key]
-
-
-def write_json_replacing(path: Path, data: object) -> None:
-    """``data`` to ``path`` through a temporary sibling and a rename: a reader never sees half a file."""
-    tmp = path.with_name(path.name + ".tmp")
-    write_json(tmp, data)
-    tmp.replace(path)
 
 
 def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str, float]]:
@@ -263,14 +258,16 @@ def ablation(args: argparse.Namespace, data: list[Path]) -> dict:
         run = args.out / f"gate-{gate.replace(',', '-')}"
         train(run, 0, args.ablation_iterations, args.init, data, [*args.extra, "--gate", gate])
         rows = log_rows(run)
-        groups = sum(r["gate_dropped"] + r["gate_raw"] + r["gate_normalised"] for r in rows)
-        frac = {k: sum(r[f"gate_{k}"] for r in rows) / groups for k in ("dropped", "raw", "normalised")}
+        units = sum(r["gate_dropped"] + r["gate_raw"] + r["gate_normalised"] for r in rows)
+        unit = rows[0].get("gate_unit") or "group"  # CAV rows under --credit agent (the default --extra)
+        frac = {k: sum(r[f"gate_{k}"] for r in rows) / units for k in ("dropped", "raw", "normalised")}
         norms = [r["grad_norm"] for r in rows]
         alarms = sum(1 for r in rows if r["alarm"])
-        results[gate] = {**frac, "grad_norm_max": max(norms), "grad_norm_median": float(np.median(norms)),
-                         "alarms": alarms, "reward_mean": [r["reward_mean"] for r in rows]}
-        print(f"  --gate {gate:10s}: groups dropped {100 * frac['dropped']:5.1f} %, raw {100 * frac['raw']:5.1f} %, "
-              f"normalised {100 * frac['normalised']:5.1f} % of {groups:.0f}; grad norm max {max(norms):.3f}, "
+        results[gate] = {**frac, "gate_unit": unit, "grad_norm_max": max(norms),
+                         "grad_norm_median": float(np.median(norms)), "alarms": alarms,
+                         "reward_mean": [r["reward_mean"] for r in rows]}
+        print(f"  --gate {gate:10s}: dropped {100 * frac['dropped']:5.1f} %, raw {100 * frac['raw']:5.1f} %, "
+              f"normalised {100 * frac['normalised']:5.1f} % of {units:.0f} {unit}s; grad norm max {max(norms):.3f}, "
               f"median {np.median(norms):.3f} (max/median {max(norms) / np.median(norms):.2f}); {alarms} alarms")
     return results
 
@@ -317,10 +314,15 @@ def main() -> None:
     if not split_file.is_file():
         sys.exit(f"{split_file}: no split (run scripts/make_checkpoint.py first)")
     split = json.loads(split_file.read_text())
+    try:  # OUT is this script's: a folder holding anything else is refused, in one line
+        claim_folder(args.out, TOOL)
+    except OutputError as err:
+        sys.exit(str(err))
+    write_json(args.out / MARKER, {"tool": TOOL, "arguments": sys.argv[1:]})
     data, trained_on, networks = training_data(args, split)
     network_split(networks, [ROOT / r["sumocfg"] for r in split["held_out"]])  # raises if a network is shared
     if args.ablation:
-        write_json_replacing(args.out / "ablation.json", ablation(args, data))
+        write_json(args.out / "ablation.json", ablation(args, data))
         return
     held = (fresh_held_out(args, split) if args.held_out_windows else
             spread([args.work / "held_out" / n for n in split["held_out_bundles"]], args.episodes))
@@ -328,7 +330,7 @@ def main() -> None:
           f"{len(held)} windows of {len({h.name.split('-')[0] for h in held})} networks disjoint from them by "
           "network digest")
     results = experiment(args, data, trained_on, held)
-    write_json_replacing(args.out / "experiment.json", results)
+    write_json(args.out / "experiment.json", results)
 
 
 if __name__ == "__main__":

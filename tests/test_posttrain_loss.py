@@ -206,3 +206,43 @@ def test_collapse_alarm_fires_on_spikes_not_on_steady_growth_from_zero() -> None
     assert collapse_alarms({"grad_norm": 10.0, "kl": 1e-3}, history, config) == []  # under 5 x median(2.2, 1.8, 2.1)
     assert collapse_alarms({"grad_norm": 0.9, "kl": 0.0}, {"grad_norm": [0.01], "kl": [0.0]}, config) == []
     assert collapse_alarms({"grad_norm": math.nan, "kl": 1.0}, {"grad_norm": [], "kl": []}, config) == []
+
+
+def test_logged_gate_counts_are_the_rows_the_update_keeps_under_agent_credit() -> None:
+    """Issue 37: under --credit agent the log counted groups gated on the scene's reward, while the update gates
+    each CAV row on its own. The counts now come from the update's gate, in its units."""
+    from types import SimpleNamespace
+
+    from scorp_sumo.posttrain.run import gate_counts
+    from scorp_sumo.posttrain.update import pairs_of
+
+    g, k = 4, 5
+    chain = torch.zeros(1, g, k + 1, 3, 1, 2)  # A = 3 rows: two CAVs and one that is none
+    agents = torch.tensor([[True, True, False]])
+    # Group a: the CAVs want opposite candidates, so the scene's reward is flat (σ 0: dropped under scene credit)
+    # while each CAV row spreads (σ 0.5: normalised). Group b: the scene spreads (σ 0.5), CAV 0 by a little
+    # (σ 0.05: raw), CAV 1 not at all (dropped); the non-CAV row spreads and is no unit of either count.
+    own_a = np.array([[0.0, 1.0, 9.0], [1.0, 0.0, -9.0], [0.0, 1.0, 9.0], [1.0, 0.0, -9.0]])
+    own_b = np.array([[0.05, 0.3, 9.0], [-0.05, 0.3, -9.0], [0.05, 0.3, 9.0], [-0.05, 0.3, -9.0]])
+    groups = [SimpleNamespace(chain=chain, agents=agents, agent_rewards=own_a, rewards=np.full(g, 0.5)),
+              SimpleNamespace(chain=chain, agents=agents, agent_rewards=own_b, rewards=np.array([0, 1, 0, 1.0]))]
+    gate = (0.03, 0.06)
+    assert gate_counts(groups, gate, "scene") == (1, 0, 1)  # groups: a dropped, b normalised
+    dropped, raw, normalised = gate_counts(groups, gate, "agent")
+    assert (dropped, raw, normalised) == (1, 1, 2)  # CAV rows: b's CAV 1; b's CAV 0; both of a's
+    # What the update keeps: every CAV row with an advantage, raw (r - mean) or normalised ((r - mean) / σ).
+    pairs, adv = pairs_of(groups, gate, torch.Generator().manual_seed(0), credit="agent")
+    kept = {}
+    for (i, cand, _), a in zip(pairs.tolist(), adv, strict=True):
+        for row in np.flatnonzero(a.numpy()):
+            own = groups[i].agent_rewards[:, row]
+            centred = own[cand] - own.mean()
+            kept[(i, row)] = "raw" if np.isclose(float(a[row]), centred) else "normalised"
+            assert np.isclose(float(a[row]), centred / (1.0 if kept[(i, row)] == "raw" else own.std()))
+    assert sorted(kept) == [(0, 0), (0, 1), (1, 0)] and all(row < 2 for _, row in kept)
+    assert list(kept.values()).count("raw") == raw and list(kept.values()).count("normalised") == normalised
+    assert dropped == int(agents.sum()) * len(groups) - len(kept)
+    # One scale over the batch: the gate only drops, every kept row's advantage is its raw spread over that scale.
+    assert gate_counts(groups, gate, "agent", "batch") == (1, 3, 0)
+    assert gate_counts(groups, None, "agent") == (0, 0, 4)  # plain GRPO normalises every CAV row
+    assert gate_counts([], gate, "agent") == (0, 0, 0)

@@ -229,3 +229,22 @@ def test_split_lists_agree_with_the_scores_it_wrote(four_way_bundle: Path, tmp_p
     from scorp_sumo.evaluate.scenarios import resolve_scenarios
 
     assert [str(p) for p in resolve_scenarios([tmp_path / "full.txt"])] == lists["full"]
+
+
+def test_an_offline_method_that_fails_leaves_no_log_and_a_bad_input_no_folder(rollouts: Path, tmp_path: Path) -> None:
+    from scorp_sumo.posttrain.methods import post_train
+
+    data = torch.load(rollouts, weights_only=True)
+    for group in data["groups"]:  # every candidate equally good: DPO has no pair
+        group["rewards"] = torch.zeros_like(group["rewards"])
+    flat = tmp_path / "flat.pt"
+    torch.save(data, flat)
+    run = tmp_path / "run"
+    with pytest.raises(ValueError, match="nothing to train on"):
+        post_train(_config(run, method="dpo", dataset=str(flat)), quiet=True)
+    assert sorted(p.name for p in run.iterdir()) == ["config.json"]  # no log.csv with a header and no row
+    with pytest.raises(FileNotFoundError, match=r"missing\.pt: no such rollout dataset"):
+        post_train(_config(tmp_path / "none", method="dpo", dataset=str(tmp_path / "missing.pt")), quiet=True)
+    with pytest.raises(FileNotFoundError, match=r"no-such\.sumocfg"):
+        post_train(_config(tmp_path / "none", method="sft", data=(str(tmp_path / "no-such.sumocfg"),)), quiet=True)
+    assert not (tmp_path / "none").exists()

@@ -4,6 +4,7 @@ behaviour log-likelihoods that the update's importance ratios start from."""
 from __future__ import annotations
 
 import csv
+import json
 import math
 from pathlib import Path
 
@@ -172,6 +173,8 @@ def test_scorp_train_logs_checkpoints_and_resumes_exactly(bundle: Path, tmp_path
     assert all(torch.equal(a["reference"][k], b["reference"][k]) for k in a["reference"])
     logs = [list(csv.DictReader((tmp_path / run / "log.csv").open())) for run in ("straight", "cut")]
     assert list(logs[0][0])[:4] == ["iteration", "env_steps", "reward_mean", "reward_std"]
+    assert logs[0][0]["gate_unit"] == "group"  # --credit scene gates groups
+    assert json.loads((tmp_path / "cut" / "config.json").read_text())["tool"] == "scorp train"
     assert len(logs[0]) == len(logs[1]) == 2
     assert all(math.isfinite(float(row["distill_loss"])) for row in logs[0])
     untimed = [[{k: v for k, v in row.items() if not k.startswith("seconds")} for row in log] for log in logs]
@@ -318,3 +321,47 @@ def test_scorp_train_killed_mid_run_resumes_to_the_uninterrupted_run(bundle: Pat
              for row in csv.DictReader((folder / "log.csv").open())] for folder in (tmp_path / "straight", run)]
     assert logs[0] == logs[1] and len(logs[0]) == 3
     assert sorted(p.name for p in run.iterdir()) == sorted(p.name for p in (tmp_path / "straight").iterdir())
+
+
+def test_scorp_train_writes_only_into_a_run_folder_of_its_own(bundle: Path, tmp_path: Path,
+                                                              capsys: pytest.CaptureFixture[str]) -> None:
+    import os
+    import subprocess
+    import sys
+    import time
+
+    from scorp_sumo.cli import main
+
+    common = ["train", "--data", str(bundle), "--iterations", "1", "--episodes", "1", "--candidates", "3",
+              "--horizon-steps", "20", "--lr", "1e-4", "--pairs-per-group", "4"]
+
+    def refused(out: Path, *flags: str) -> str:
+        assert main([*common, "--out", str(out), *flags]) == 1
+        (line,) = capsys.readouterr().err.strip().splitlines()  # one line
+        return line
+
+    user = tmp_path / "mine"
+    user.mkdir()
+    (user / "notes.txt").write_text("my notes")
+    assert "mine: holds files that scorp train did not write" in refused(user)
+    assert "mine: holds files" in refused(user, "--resume")  # --resume continues only a run of scorp train's
+    assert [p.name for p in user.iterdir()] == ["notes.txt"] and (user / "notes.txt").read_text() == "my notes"
+    assert f"{user / 'notes.txt'} is a file, not a folder" in refused(user / "notes.txt" / "run")
+    assert "never/last.pt: no such checkpoint" in refused(tmp_path / "never", "--resume")
+    assert not (tmp_path / "never").exists()
+    # Killed before its first iteration ends: RUN holds its config.json, no log.csv with a header and no row.
+    run = tmp_path / "killed"
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    victim = subprocess.Popen([sys.executable, "-m", "scorp_sumo.cli", *common, "--episode-seconds", "8",
+                               "--out", str(run)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    while not (run / "config.json").is_file() and victim.poll() is None:
+        time.sleep(0.02)
+    victim.kill()
+    assert victim.wait() == -9, "the run finished before it could be killed"
+    assert sorted(p.name for p in run.iterdir()) == ["config.json"]
+    assert json.loads((run / "config.json").read_text())["tool"] == "scorp train"
+    # The folder is scorp train's: a new run goes into it. Under --credit agent the gate counts CAV rows.
+    assert main([*common, "--episode-seconds", "2", "--credit", "agent", "--out", str(run)]) == 0
+    (row,) = csv.DictReader((run / "log.csv").open())
+    assert row["gate_unit"] == "cav_row"
+    assert sorted(p.name for p in run.iterdir()) == ["config.json", "last.pt", "log.csv"]

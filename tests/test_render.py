@@ -145,7 +145,7 @@ def test_plot_draws_the_panels_the_log_has(tmp_path: Path) -> None:
     run = _log(tmp_path / "run", COLUMNS, rows)
     out, titles = plot_runs([run], tmp_path / "curves.png")
     assert titles[:4] == ["reward R_ENV", "KL to the reference (k3)", "gradient norm (before clipping)",
-                          "gate: fraction of groups"]
+                          "gate: fraction dropped / raw / normalised"]
     assert "loss" not in titles and "DPO margin / accuracy" not in titles  # columns this log does not have
     image = np.asarray(Image.open(out).convert("RGB"))
     assert _near(image, "#1f77b4", 40).sum() > 200  # the curves are drawn (matplotlib's first colour)
@@ -161,6 +161,7 @@ def test_plot_draws_the_panels_the_log_has(tmp_path: Path) -> None:
 
 def test_demo_writes_its_table_gif_and_curves(tmp_path: Path) -> None:
     from scorp_sumo.demo import DemoConfig, run_demo
+    from scorp_sumo.evaluate.run import CALIBRATION
 
     config = DemoConfig(out=str(tmp_path / "demo"), records=(str(ROOT / "networks/womd/t_junction.tfrecord"),),
                         train=(str(ROOT / "networks/sumo/merge/merge.sumocfg"),), iterations=1, episodes=1,
@@ -168,7 +169,8 @@ def test_demo_writes_its_table_gif_and_curves(tmp_path: Path) -> None:
     outputs = run_demo(config)
     table = outputs["table"].read_text()
     rows = [line.split("|")[1].strip() for line in table.splitlines() if line.startswith("| ") and "---" not in line]
-    assert rows[1:] == ["pretrained", "posttrained", "sumo", "cv"]  # after the header row
+    named = ["pretrained", "posttrained", "sumo", "cv"]  # after the header row and the calibration rows evaluate adds
+    assert rows[1:] == [c for c in CALIBRATION if c not in named] + named
     assert "1 / 1" in table
     gif = Image.open(outputs["gif"])
     assert gif.n_frames == 11 and gif.size[0] == 3 * RenderConfig().panel_px  # steps 0, 8, ..., 80; three panels

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import io
 import math
 import sys
@@ -23,12 +24,14 @@ from typing import Any
 
 import numpy as np
 
+from converters.files import MARKER, check_folder, write_json, write_text
 from scorp_sumo.config import add_config_arguments, config_from_args
-from scorp_sumo.evaluate.run import EvaluateConfig, evaluate
+from scorp_sumo.evaluate.run import EvaluateConfig, prepare, run
 from scorp_sumo.planner import CheckpointError
 from scorp_sumo.sim.cosim import SimConfig
 
 LISTS = ("low", "high", "full")
+TOOL = "scorp split"  # the name in OUT/config.json: only scorp split writes there
 
 
 @dataclass(frozen=True)
@@ -36,7 +39,9 @@ class SplitConfig:
     planner: str = field(default="networks/checkpoints/small.pt", metadata={"help": "the checkpoint that scores"})
     data: tuple[str, ...] = field(default=(), metadata={
         "help": "scenarios: bundle folders, folders of them / of .sumocfg files, .sumocfg files, list files"})
-    out: str = field(default="runs/split", metadata={"help": "folder of low.txt, high.txt, full.txt, scores.csv"})
+    out: str = field(default="runs/split", metadata={
+        "help": "folder of low.txt, high.txt, full.txt, scores.csv (and config.json, evaluation/): a new or empty "
+                "one, or one scorp split wrote"})
     seeds: int = field(default=1, metadata={"help": "closed-loop episodes (seeds) per scenario"})
     high_fraction: float = field(default=0.5, metadata={
         "help": "high: this share of all scenarios, the best scored among the clean ones"})
@@ -75,9 +80,15 @@ def split_lists(scores: list[dict[str, Any]], high_fraction: float) -> dict[str,
 
 
 def split(config: SplitConfig, sim: SimConfig = SimConfig()) -> dict[str, list[str]]:
-    out = Path(config.out)
-    results = evaluate(EvaluateConfig(planner=(config.planner,), scenarios=config.data, out=str(out / "evaluation"),
-                                      seeds=config.seeds, workers=config.workers), sim)
+    """Score ``config.data`` (into OUT/evaluation) and write the lists and scores.csv into OUT, a folder of scorp
+    split's (`check_folder`: one holding anything else is refused before anything is loaded; a bad input leaves
+    nothing)."""
+    out = check_folder(config.out, TOOL)
+    # Every input checked here; the planner alone (no calibration rows): the lists are its scores.
+    plan = prepare(EvaluateConfig(planner=(config.planner,), scenarios=config.data, out=str(out / "evaluation"),
+                                  seeds=config.seeds, workers=config.workers, calibration=False), sim)
+    write_json(out / MARKER, {"tool": TOOL, "config": dataclasses.asdict(config)})  # OUT made by prepare's claim
+    results = run(plan)
     scores = scenario_scores(results["episodes"])
     lists = split_lists(scores, config.high_fraction)
 
@@ -91,9 +102,7 @@ def split(config: SplitConfig, sim: SimConfig = SimConfig()) -> dict[str, list[s
                          *(s["scenario"] in lists[name] for name in LISTS)])
     texts["scores.csv"] = buffer.getvalue()
     for name, text in texts.items():  # each file whole or not at all
-        tmp = out / f"{name}.tmp"
-        tmp.write_text(text)
-        tmp.replace(out / name)
+        write_text(out / name, text)
     return lists
 
 

@@ -38,29 +38,36 @@ def gate_branch(std: torch.Tensor, gate: tuple[float, float] | None = GATE) -> t
     return torch.where(std <= low, DROPPED, torch.where(std <= high, RAW, NORMALISED))
 
 
+def group_branches(rewards: torch.Tensor, gate: tuple[float, float] | None = GATE, scale: str = "group",
+                   mask: torch.Tensor | None = None) -> torch.Tensor:
+    """What `group_advantages` does with each group (...) of ``rewards`` (..., G), long (...): DROPPED (σ ≤ std1,
+    or no group where ``mask`` is False), RAW (r - mean: std1 < σ ≤ std2; under ``scale="batch"`` every kept
+    group, its r - mean over the one scale shared by all), NORMALISED ((r - mean) / σ: σ > std2, every group
+    under ``gate=None``). The one place the gate is decided: the update's advantages and the log's counts."""
+    if scale not in SCALES:
+        raise ValueError(f"group_advantages: scale must be one of {SCALES}, got {scale!r}")
+    branch = gate_branch(rewards.std(-1, unbiased=False), gate)  # (...)
+    if scale == "batch":
+        branch = branch.clamp_max(RAW)
+    return branch if mask is None else torch.where(mask, branch, DROPPED)
+
+
 def group_advantages(rewards: torch.Tensor, gate: tuple[float, float] | None = GATE, eps: float = 1e-8,
                      scale: str = "group", mask: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """rewards (..., G) → advantages (..., G) and kept (...) bool (False: the group is dropped, its
-    advantages are zero). ``scale="batch"``: the kept groups' r - mean over the root mean square of r - mean
-    of all kept groups in ``rewards``. ``mask`` (...) bool: the groups that exist (the others are dropped
-    and take no part in the batch scale)."""
-    if scale not in SCALES:
-        raise ValueError(f"group_advantages: scale must be one of {SCALES}, got {scale!r}")
-    mean = rewards.mean(-1, keepdim=True)  # (..., 1)
+    advantages are zero), by `group_branches`. ``scale="batch"``: the kept groups' r - mean over the root mean
+    square of r - mean of all kept groups in ``rewards``. ``mask`` (...) bool: the groups that exist (the others
+    are dropped and take no part in the batch scale)."""
+    branch = group_branches(rewards, gate, scale, mask)  # (...)
+    kept = branch != DROPPED  # (...)
     std = rewards.std(-1, unbiased=False, keepdim=True)  # (..., 1)
-    centred = rewards - mean  # (..., G)
-    if mask is None:
-        mask = torch.ones(rewards.shape[:-1], dtype=torch.bool, device=rewards.device)
-    branch = gate_branch(std[..., 0], gate)  # (...)
-    kept = mask & (branch != DROPPED)  # (...)
+    centred = rewards - rewards.mean(-1, keepdim=True)  # (..., G)
     if scale == "batch":
         rms = centred[kept].square().mean().sqrt() if bool(kept.any()) else torch.ones(())  # ()
-        advantages = centred / rms.clamp_min(eps)  # (..., G)
-    elif gate is None:
-        advantages = centred / (std + eps)  # (..., G)
-    else:
-        advantages = torch.where((branch == NORMALISED)[..., None], centred / std.clamp_min(eps), centred)  # (..., G)
+        centred = centred / rms.clamp_min(eps)  # (..., G)
+    normaliser = std + eps if gate is None else std.clamp_min(eps)  # plain GRPO's (σ + eps)
+    advantages = torch.where((branch == NORMALISED)[..., None], centred / normaliser, centred)  # (..., G)
     return torch.where(kept[..., None], advantages, torch.zeros_like(advantages)), kept
 
 
-__all__ = ["DROPPED", "GATE", "NORMALISED", "RAW", "SCALES", "gate_branch", "group_advantages"]
+__all__ = ["DROPPED", "GATE", "NORMALISED", "RAW", "SCALES", "gate_branch", "group_advantages", "group_branches"]

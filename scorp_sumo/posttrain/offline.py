@@ -12,11 +12,11 @@ from __future__ import annotations
 import dataclasses
 import os
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import torch
 
+from converters.files import replace_file
 from scorp_sumo.dynamics import rollout
 from scorp_sumo.planner import CheckpointError, Planner
 from scorp_sumo.posttrain.offline_loss import awr_weights, dpo_loss, weighted_regression
@@ -29,17 +29,13 @@ ROLLOUTS_FORMAT, ROLLOUTS_VERSION = "scorp-rollouts", 1
 
 
 def save_rollouts(path: str | os.PathLike[str], groups: Sequence[Group], planner: Planner, source: str) -> None:
-    """Write the groups as a rollout dataset (atomically: a temporary file, then a rename)."""
-    path = Path(path)
+    """Write the groups as a rollout dataset into ``path`` (its folder exists), atomically (`replace_file`)."""
     data = {"format": ROLLOUTS_FORMAT, "version": ROLLOUTS_VERSION, "planner": planner.config.to_dict(),
             "source": source, "groups": [
                 {"context": {f.name: getattr(g.context, f.name) for f in dataclasses.fields(SceneContext)},
                  "chain": g.chain, "agents": g.agents, "rewards": torch.as_tensor(g.rewards, dtype=torch.float64),
                  "best": int(g.best)} for g in groups]}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    torch.save(data, tmp)
-    tmp.replace(path)
+    replace_file(path, lambda tmp: torch.save(data, tmp))
 
 
 @dataclasses.dataclass(frozen=True)

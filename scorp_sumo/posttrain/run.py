@@ -6,7 +6,8 @@
                   (--execute sample: the first, one draw of the policy)
         update_epoch over the iteration's groups (mini-batches of sampled (candidate, step) pairs)
         --distill-epochs (0 by default): epochs of the pre-training loss on the executed candidates' plans
-        log.csv row (and TensorBoard when installed), collapse alarm, atomic checkpoint RUN/last.pt
+        log.csv row (the whole file rewritten atomically; TensorBoard when installed), collapse alarm, atomic
+        checkpoint RUN/last.pt
 
 libsumo holds one simulation per process: `--workers N` runs episodes in N processes (`--ray`: Ray actors,
 the way past one machine), `--workers 1` in this one. Episode e of iteration i samples and resets with its
@@ -21,6 +22,7 @@ from __future__ import annotations
 import copy
 import csv
 import dataclasses
+import io
 import json
 import math
 import statistics
@@ -33,15 +35,16 @@ from typing import Any
 import numpy as np
 import torch
 
+from converters.files import MARKER, check_folder, claim_folder, write_json, write_text
 from scorp_sumo.dynamics import ControlNormalizer
 from scorp_sumo.evaluate.closed_loop import closed_loop_config
 from scorp_sumo.evaluate.scenarios import resolve_scenarios
 from scorp_sumo.metrics.reward import RewardConfig
 from scorp_sumo.planner import Planner, PlannerConfig, load_checkpoint, save_checkpoint
-from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, SCALES, gate_branch
+from scorp_sumo.posttrain.advantage import DROPPED, NORMALISED, RAW, SCALES
 from scorp_sumo.posttrain.offline import DISTILL_ROWS, executed_targets, sft_epoch
 from scorp_sumo.posttrain.rollout import EXECUTE_MODES, REWARD_MODES, Group, rollout_step
-from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, update_epoch
+from scorp_sumo.posttrain.update import CREDITS, LIKELIHOODS, gated_advantages, update_epoch
 from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
 from scorp_sumo.sim.env import EnvConfig, ScorpEnv
 from scorp_sumo.sim.fork import available_cpus, trim_heap
@@ -52,9 +55,13 @@ METHODS = ("vggrpo", "sft", "dpo", "offline-rl")
 _REWARD_FIELDS = {f.name: f for f in dataclasses.fields(RewardConfig)}
 TIMES = ("sample", "branch", "reward", "execute")
 COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped", "gate_raw", "gate_normalised",
-           "collision_rate", "offroad_rate", "headway_rate", "progress", "kl", "grad_norm", "clip_fraction",
-           "policy_loss", "distill_loss", "distill_samples", "alarm", "failed_episodes", "agreement",
+           "gate_unit", "collision_rate", "offroad_rate", "headway_rate", "progress", "kl", "grad_norm",
+           "clip_fraction", "policy_loss", "distill_loss", "distill_samples", "alarm", "failed_episodes", "agreement",
            *(f"seconds_{t}" for t in TIMES), "seconds_update", "seconds")
+# What the gate counts count, by --credit: the update gates each group on the scene's R_ENV, or each CAV row of
+# each group on its own R_ENV (`update.gated_advantages`).
+GATE_UNITS = {"scene": "group", "agent": "cav_row"}
+TOOL = "scorp train"  # the name in RUN/config.json: `claim_folder` lets only scorp train write (or resume) there
 
 
 
@@ -62,7 +69,8 @@ COLUMNS = ("iteration", "env_steps", "reward_mean", "reward_std", "gate_dropped"
 class PostTrainConfig:
     init: str = field(default="networks/checkpoints/small.pt", metadata={"help": "pre-trained checkpoint"})
     data: tuple[str, ...] = field(default=(), metadata={"help": "scenario bundle folders or .sumocfg files (repeat)"})
-    out: str = field(default="runs/posttrain", metadata={"help": "run folder (last.pt, log.csv)"})
+    out: str = field(default="runs/posttrain", metadata={
+        "help": "run folder (config.json, last.pt, log.csv): a new or empty one, or one scorp train wrote"})
     method: str = field(default="vggrpo", metadata={
         "help": "vggrpo (online, in the closed loop), sft (the pre-training loss on demonstrations: --data bundles, "
                 "or .sumocfg files whose demonstrations are generated first), dpo (best against worst candidate of "
@@ -205,12 +213,13 @@ class PostTrainConfig:
 # RewardConfig's fields that PostTrainConfig repeats (and so `scorp train` exposes); the others keep their defaults.
 REWARD_OPTIONS = tuple(f.name for f in dataclasses.fields(PostTrainConfig) if f.name in _REWARD_FIELDS)
 
-def gate_counts(groups: list[Group], gate: tuple[float, float] | None) -> tuple[int, int, int]:
-    """(dropped, raw, normalised) groups under the gate."""
+def gate_counts(groups: list[Group], gate: tuple[float, float] | None, credit: str = "scene",
+                scale: str = "group") -> tuple[int, int, int]:
+    """(dropped, raw, normalised): what the update's gate did with ``groups``, counted by the function the update
+    gates with (`gated_advantages`), in its units: groups under scene credit, CAV rows under agent credit."""
     if not groups:
         return 0, 0, 0
-    stds = torch.stack([torch.as_tensor(g.rewards, dtype=torch.float32).std(unbiased=False) for g in groups])
-    counts = torch.bincount(gate_branch(stds, gate), minlength=3)
+    counts = torch.bincount(gated_advantages(groups, gate, credit, scale)[2], minlength=3)
     return int(counts[DROPPED]), int(counts[RAW]), int(counts[NORMALISED])
 
 
@@ -313,22 +322,38 @@ def _progress(text: str) -> None:
         print(f"\r{text}", end="", file=sys.stderr, flush=True)
 
 
+def claim_run(config: PostTrainConfig) -> Path:
+    """RUN (``config.out``) claimed for scorp train and its RUN/config.json written, by every method once its inputs
+    have been checked (and RUN with `check_folder` before them): a folder holding anything else is refused, one
+    line naming it (`OutputError`), and --resume continues only a run of scorp train's."""
+    out = claim_folder(config.out, TOOL)
+    write_json(out / MARKER, {"tool": TOOL, "config": dataclasses.asdict(config)})
+    return out
+
+
+def write_log(path: Path, rows: list[dict[str, Any]], columns: tuple[str, ...] = COLUMNS) -> None:
+    """log.csv ``path`` with the header ``columns`` and ``rows`` (a column a row lacks left empty), written whole
+    and atomically after each iteration: a run never leaves a header without rows, nor half a row."""
+    text = io.StringIO()
+    writer = csv.DictWriter(text, columns, restval="", extrasaction="ignore", lineterminator="\n")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text(path, text.getvalue())
+
+
 def resumed_log(path: Path, iterations: int, columns: tuple[str, ...] = COLUMNS) -> list[dict[str, str]]:
-    """The rows of log.csv ``path`` up to the checkpoint's ``iterations``, the file rewritten (atomically) where
-    it holds more (a run stopped between its log row and its checkpoint) or other columns than ``columns`` (an
-    older version's: the missing ones left empty), so that rows appended after them line up with the header."""
+    """The rows of log.csv ``path`` up to the checkpoint's ``iterations`` (none where there is no log), the file
+    rewritten where it holds more (a run stopped between its log row and its checkpoint) or other columns than
+    ``columns`` (an older version's: the missing ones left empty), so that it matches the checkpoint."""
+    if not path.is_file():
+        return []
     with path.open(newline="") as f:
         reader = csv.DictReader(f)
         rows = list(reader)
         header = tuple(reader.fieldnames or ())
     kept = [r for r in rows if int(r["iteration"]) <= iterations]
     if header != columns or len(kept) < len(rows):
-        tmp = path.with_name(path.name + ".tmp")
-        with tmp.open("w", newline="") as f:
-            writer = csv.DictWriter(f, columns, restval="", extrasaction="ignore")
-            writer.writeheader()
-            writer.writerows(kept)
-        tmp.replace(path)
+        write_log(path, kept, columns)
     return kept
 
 
@@ -337,9 +362,9 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
     `scorp_sumo.posttrain.methods.post_train`)."""
     if config.method != "vggrpo":
         raise ValueError(f"posttrain.run.train runs vggrpo; {config.method} runs in posttrain.methods.post_train")
+    check_folder(config.out, TOOL)  # before anything is loaded: a refused --out costs nothing
     scenarios = training_scenarios(config)
-    out = Path(config.out)
-    last = out / "last.pt"
+    last = Path(config.out) / "last.pt"
     planner = Planner.from_checkpoint(config.init)
     reference = copy.deepcopy(planner).eval().requires_grad_(False)
     optimizer = torch.optim.AdamW(planner.model.parameters(), lr=config.lr, weight_decay=0.0)
@@ -359,19 +384,13 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
                               branch_workers=share if pooled else 0)
     env_config = EnvConfig(sim=sim, scene=scene_config(cfg), reward=config.reward_config())
     gate, clip = config.gate_values(), (config.clip_low, config.clip_high)
-    out.mkdir(parents=True, exist_ok=True)
+    out = claim_run(config)
     log_path = out / "log.csv"
-    history: dict[str, list[float]] = {"grad_norm": [], "kl": []}
-    if config.resume and log_path.is_file():
-        for row in resumed_log(log_path, start):
-            history["grad_norm"].append(float(row["grad_norm"]))
-            history["kl"].append(float(row["kl"]))
+    logged: list[dict[str, Any]] = resumed_log(log_path, start) if config.resume else []
+    history = {k: [float(row[k]) for row in logged] for k in ("grad_norm", "kl")}
     board = _tensorboard(out)
     rows = []
-    with log_path.open("a" if config.resume else "w", newline="") as f, open_pool(config, sim) as pool:
-        writer = csv.DictWriter(f, COLUMNS)
-        if not config.resume:
-            writer.writeheader()
+    with open_pool(config, sim) as pool:
         for iteration in range(start, config.iterations):
             tick = time.perf_counter()
             episode = RolloutEpisode({"config": cfg.to_dict(), "normalizer": planner.normalizer.to_dict(),
@@ -401,12 +420,13 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
             trim_heap()  # the next rollouts fork SUMO branches from this process
             update_seconds = time.perf_counter() - updating
             rewards = np.concatenate([g.rewards for g in groups])
-            dropped, raw, normalised = gate_counts(groups, gate)
+            dropped, raw, normalised = gate_counts(groups, gate, config.credit, config.advantage_scale)
             checked = [g.agree for g in groups if g.agree is not None]
 
             row = {"iteration": iteration + 1, "env_steps": sum(r.steps for r in rollouts),
                    "reward_mean": float(rewards.mean()), "reward_std": float(rewards.std()),
                    "gate_dropped": dropped, "gate_raw": raw, "gate_normalised": normalised,
+                   "gate_unit": GATE_UNITS[config.credit],
                    "collision_rate": -float(np.concatenate([g.terms["collision"] for g in groups]).mean()),
                    "offroad_rate": -float(np.concatenate([g.terms["offroad"] for g in groups]).mean()),
                    "headway_rate": -float(np.concatenate([g.terms["headway"] for g in groups]).mean())
@@ -430,18 +450,18 @@ def train(config: PostTrainConfig, quiet: bool = False) -> list[dict[str, float]
                 if math.isfinite(row[k]):
                     history[k].append(row[k])
             row["seconds"] = round(time.perf_counter() - tick, 2)
-            writer.writerow(row)
-            f.flush()
+            logged.append(row)
+            write_log(log_path, logged)
             if board is not None:
                 for k, v in row.items():
-                    if k not in ("iteration", "alarm"):
+                    if k not in ("iteration", "alarm", "gate_unit"):
                         board.add_scalar(k, v, iteration + 1)
                 board.flush()
             rows.append(row)
             if not quiet:
-                print(f"\riteration {iteration + 1}/{config.iterations}: reward {row['reward_mean']:.4f}, "
-                      f"dropped {dropped}/{len(groups)} groups, kl {row['kl']:.2e}, {row['seconds']:.0f} s",
-                      file=sys.stderr)
+                print(f"\riteration {iteration + 1}/{config.iterations}: reward {row['reward_mean']:.4f}, gate dropped "
+                      f"{dropped}/{dropped + raw + normalised} {row['gate_unit']}s, kl {row['kl']:.2e}, "
+                      f"{row['seconds']:.0f} s", file=sys.stderr)
             save_checkpoint(last, {"config": cfg.to_dict(), "model": planner.model.state_dict(),
                                    "normalizer": planner.normalizer.to_dict(), "step": iteration + 1,
                                    "reference": reference.model.state_dict(), "optimizer": optimizer.state_dict(),

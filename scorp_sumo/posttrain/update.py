@@ -162,7 +162,7 @@ import torch
 from torch import nn
 
 from scorp_sumo.planner import Planner
-from scorp_sumo.posttrain.advantage import GATE, group_advantages
+from scorp_sumo.posttrain.advantage import GATE, group_advantages, group_branches
 from scorp_sumo.posttrain.loss import CLIP, KL_MAX, vggrpo_loss
 from scorp_sumo.posttrain.rollout import Group
 from scorp_sumo.scene import SceneContext
@@ -170,25 +170,36 @@ from scorp_sumo.scene import SceneContext
 CREDITS = ("scene", "agent")
 
 
+def gated_advantages(groups: Sequence[Group], gate: tuple[float, float] | None, credit: str = "scene",
+                     scale: str = "group") -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """What the update's gate makes of ``groups`` (at least one): each candidate's advantage, (N, G) of the
+    scene's R_ENV (``credit="scene"``) or (N, G, A) of each CAV row's own (``"agent"``, 0 on the rows it drops
+    and on non-CAV rows); the groups it keeps, (N,) bool (``"agent"``: those with a kept CAV row); and the gate's
+    branch (`advantage.group_branches`: DROPPED, RAW, NORMALISED) of each thing it gates, (U,) long: a group
+    each under scene credit, a CAV row of a group each under agent credit (the units of the log's counts)."""
+    if credit not in CREDITS:
+        raise ValueError(f"credit must be one of {CREDITS}, got {credit!r}")
+    if credit == "scene":
+        rewards = torch.stack([torch.as_tensor(g.rewards, dtype=torch.float32) for g in groups])  # (N, G)
+        advantages, kept = group_advantages(rewards, gate, scale=scale)  # (N, G), (N,)
+        return advantages, kept, group_branches(rewards, gate, scale)
+    own = torch.stack([torch.as_tensor(g.agent_rewards, dtype=torch.float32).T for g in groups])  # (N, A, G)
+    cav = torch.cat([g.agents for g in groups])  # (N, A)
+    advantages, kept_rows = group_advantages(own, gate, scale=scale, mask=cav)  # (N, A, G), (N, A)
+    return advantages.transpose(1, 2), kept_rows.any(-1), group_branches(own, gate, scale, cav)[cav]
+
+
 def pairs_of(groups: Sequence[Group], gate: tuple[float, float] | None, generator: torch.Generator,
              per_group: int = 0, credit: str = "scene", scale: str = "group") -> tuple[torch.Tensor, torch.Tensor]:
     """Every (group, candidate, chain position) of the groups the gate keeps, or ``per_group`` of each drawn
-    without replacement (0: all G × K), shuffled: (N, 3) long, and the advantage of each: (N,) of the scene's
-    R_ENV (``credit="scene"``, the paper's), or (N, A) of each CAV row's own R_ENV, gated per row (``"agent"``:
-    a row the gate drops, or no CAV row, has advantage 0 and takes no part in the loss; a group is kept while
-    one of its rows is). ``scale``: `group_advantages`' (``"batch"``: one scale over all kept groups, or rows)."""
-    if credit not in CREDITS:
-        raise ValueError(f"credit must be one of {CREDITS}, got {credit!r}")
+    without replacement (0: all G × K), shuffled: (N, 3) long, and the advantage of each (`gated_advantages`):
+    (N,) of the scene's R_ENV (``credit="scene"``, the paper's), or (N, A) of each CAV row's own R_ENV, gated per
+    row (``"agent"``: a row the gate drops, or no CAV row, has advantage 0 and takes no part in the loss; a group
+    is kept while one of its rows is). ``scale``: `group_advantages`' (``"batch"``: one scale over all kept
+    groups, or rows)."""
     if not groups:
         return torch.zeros((0, 3), dtype=torch.long), torch.zeros(0)
-    if credit == "scene":
-        rewards = torch.stack([torch.as_tensor(g.rewards, dtype=torch.float32) for g in groups])  # (N, G)
-        group_adv, kept = group_advantages(rewards, gate, scale=scale)  # (N, G), (N,)
-    else:
-        own = torch.stack([torch.as_tensor(g.agent_rewards, dtype=torch.float32).T for g in groups])  # (N, A, G)
-        cav = torch.cat([g.agents for g in groups])  # (N, A)
-        group_adv, kept_rows = group_advantages(own, gate, scale=scale, mask=cav)  # (N, A, G), (N, A)
-        group_adv, kept = group_adv.transpose(1, 2), kept_rows.any(-1)  # (N, G, A), (N,)
+    group_adv, kept, _ = gated_advantages(groups, gate, credit, scale)  # (N, G) or (N, G, A), (N,)
     rows, advantages = [], []
     for i, group in enumerate(groups):
         if not bool(kept[i]):
@@ -289,4 +300,4 @@ def update_epoch(policy: Planner, reference: Planner, groups: Sequence[Group], o
     return log
 
 
-__all__ = ["CREDITS", "LIKELIHOODS", "likelihood_scale", "pairs_of", "update_epoch"]
+__all__ = ["CREDITS", "LIKELIHOODS", "gated_advantages", "likelihood_scale", "pairs_of", "update_epoch"]

@@ -1,9 +1,9 @@
 """`scorp plot`: a training run's curves from its log.csv, one panel per quantity, several runs overlaid.
 
 Post-training (`scorp train`, every method): reward (mean ± std over the candidates), KL to the reference,
-gradient norm (before clipping), the gate's fractions of groups (dropped, raw, normalised advantages), the
-reward terms, clipped fraction and policy loss; pre-training (`scorp pretrain`): loss, learning rate,
-gradient norm. A panel shows the columns the logs have.
+gradient norm (before clipping), the fractions of what the gate dropped, kept raw and normalised (groups, or
+CAV rows under --credit agent), the reward terms, clipped fraction and policy loss; pre-training (`scorp
+pretrain`): loss, learning rate, gradient norm. A panel shows the columns the logs have.
 """
 
 from __future__ import annotations
@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 import csv
 import math
-import os
 import sys
 from pathlib import Path
 
@@ -23,12 +22,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-# (title, columns, y scale); the gate columns are counts of groups, drawn as fractions of their sum.
+from converters.files import claim_folder, replace_file
+
+# (title, columns, y scale); the gate columns are counts (of groups or of CAV rows: log.csv's gate_unit), drawn as
+# fractions of their sum, which compares runs of either unit.
 PANELS = (
     ("reward R_ENV", ("reward_mean",), "linear"),
     ("KL to the reference (k3)", ("kl",), "linear"),
     ("gradient norm (before clipping)", ("grad_norm",), "log"),
-    ("gate: fraction of groups", ("gate_dropped", "gate_raw", "gate_normalised"), "linear"),
+    ("gate: fraction dropped / raw / normalised", ("gate_dropped", "gate_raw", "gate_normalised"), "linear"),
     ("reward terms", ("collision_rate", "offroad_rate", "progress"), "linear"),
     ("clipped fraction", ("clip_fraction",), "linear"),
     ("policy loss", ("policy_loss",), "linear"),
@@ -71,6 +73,9 @@ def _finite(values: np.ndarray) -> bool:
 def plot_runs(runs: list[str | Path], out: str | Path, labels: list[str] | None = None) -> tuple[Path, list[str]]:
     """Draw the curves of ``runs`` into the PNG ``out``; returns its path and the panel titles drawn."""
     logs = [read_log(run) for run in runs]
+    out = Path(out)
+    if not out.parent.is_dir():  # made before drawing; a file where a folder must be: one line
+        claim_folder(out.parent, "scorp plot")
     labels = labels or [str(p.parent.name if p.name == "log.csv" else p.stem) for p, _ in logs]
     panels = [(t, cols, scale) for t, cols, scale in PANELS
               if any(c in log and _finite(log[c]) for _, log in logs for c in cols)]
@@ -109,14 +114,9 @@ def plot_runs(runs: list[str | Path], out: str | Path, labels: list[str] | None 
     for ax in list(axes.flat)[n:]:
         ax.set_axis_off()
     fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp{os.getpid()}.png")
     try:
-        fig.savefig(tmp, dpi=100)
-        os.replace(tmp, out)
+        replace_file(out, lambda tmp: fig.savefig(tmp, dpi=100, format="png"))
     finally:
-        tmp.unlink(missing_ok=True)
         plt.close(fig)
     return out, [t for t, _, _ in panels]
 

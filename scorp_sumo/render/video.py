@@ -1,11 +1,11 @@
 """Frames to a file: .png (one frame), .gif (Pillow), .mp4 (ffmpeg from imageio-ffmpeg, or one on PATH).
 
-Written to a temporary name beside the target and renamed, so a failed write leaves nothing half-written.
+Written to a temporary name beside the target and renamed (`converters.files.replace_file`), so a failed write
+leaves nothing half-written.
 """
 
 from __future__ import annotations
 
-import os
 import shutil
 import subprocess
 from collections.abc import Iterable
@@ -14,14 +14,20 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from converters.files import claim_folder, replace_file
+
 FORMATS = (".png", ".gif", ".mp4")
 
 
 def check_output(path: Path) -> None:
+    """Whether the picture ``path`` can be written, before anything is drawn: its format, ffmpeg for .mp4, its
+    folder (made here; a file where a folder must be: `OutputError`, one line)."""
     if path.suffix.lower() not in FORMATS:
         raise ValueError(f"{path}: the picture's name must end in {', '.join(FORMATS)}")
     if path.suffix.lower() == ".mp4":
         _ffmpeg(path)
+    if not path.parent.is_dir():
+        claim_folder(path.parent, "scorp render")
 
 
 def _ffmpeg(path: Path) -> str:
@@ -41,11 +47,11 @@ def write_frames(path: Path, frames: Iterable[np.ndarray], fps: float) -> int:
     """(H, W, 3) uint8 frames → ``path``; a .png takes the first frame. Returns the frames written."""
     path = Path(path)
     check_output(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
     suffix = path.suffix.lower()
     count = 0
-    try:
+
+    def write(tmp: Path) -> None:
+        nonlocal count
         if suffix == ".png":
             Image.fromarray(next(iter(frames))).save(tmp)
             count = 1
@@ -56,9 +62,8 @@ def write_frames(path: Path, frames: Iterable[np.ndarray], fps: float) -> int:
                            optimize=False)
         else:
             count = _write_mp4(tmp, frames, fps, _ffmpeg(path))
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
+
+    replace_file(path, write)
     return count
 
 

@@ -36,12 +36,13 @@ from converters.bundle_format import (
     MANIFEST,
     MAP_KINDS,
 )
-from converters.files import write_folder, write_json
+from converters.files import MARKER, claim_folder, write_folder, write_json
 from converters.sumo_net.signals import signal_program_xml
 from converters.sumo_run import sumocfg_xml
 from scorp_sumo.config import add_config_arguments, config_from_args
 
 STATE_FILE = "state.xml"
+TOOL = "scorp generate"  # the name in OUT/config.json: only scorp generate adds bundles there
 _VEHICLE = 1  # WOMD ObjectType.VEHICLE
 # Flows are removed (the recorded vehicles are all there is), and so are the lights' states: the bundle's
 # signal program replays the recorded ones.
@@ -356,13 +357,16 @@ class _Window:
 
 
 def generate(scenarios: list[Path], out: Path, config: GenerateConfig, progress: bool = True) -> list[str]:
-    """Write ``config.windows`` bundles (fewer where a window has no vehicle staying throughout) under ``out``."""
+    """Write ``config.windows`` bundles (fewer where a window has no vehicle staying throughout) under ``out``,
+    a folder of scorp generate's (`claim_folder`: one holding anything else is refused, before SUMO runs)."""
     from tqdm import tqdm
 
     missing = [p for p in scenarios if not p.is_file()]
     if missing:
         raise FileNotFoundError(f"{missing[0]}: no such .sumocfg")
     jobs = plan_runs(scenarios, config)
+    out = claim_folder(out, TOOL)
+    write_json(out / MARKER, {"tool": TOOL, "config": asdict(config)})
     names: list[str] = []
     with tqdm(total=sum(j.windows for j in jobs), unit="window", desc="generate", disable=not progress or None,
               file=sys.stderr) as bar:
@@ -394,7 +398,9 @@ def add_generate_parser(sub: argparse._SubParsersAction, text: str) -> None:
                                    "record 9.1 s windows of all vehicles as scenario bundles under --out (the "
                                    "format of `scorp convert`; CoSim replays them from the current step).")
     p.add_argument("scenarios", nargs="+", help=".sumocfg files, e.g. networks/sumo/*/*.sumocfg")
-    p.add_argument("--out", type=Path, required=True, help="folder that receives one bundle folder per window")
+    p.add_argument("--out", type=Path, required=True,
+                   help="folder that receives one bundle folder per window: a new or empty one, or one scorp "
+                        "generate wrote")
     add_config_arguments(p, GenerateConfig)
     p.set_defaults(func=_cmd_generate)
 

@@ -33,6 +33,7 @@ from pathlib import Path
 import torch
 from torch import nn
 
+from converters.files import MARKER, check_folder, claim_folder, write_json
 from scorp_sumo.config import add_config_arguments, config_from_args
 from scorp_sumo.dynamics import ACCEL_LIMITS, MAX_YAW_RATE, ControlNormalizer, inverse, rollout, to_frame, wrap_angle
 from scorp_sumo.planner.checkpoint import CheckpointError, load_checkpoint, save_checkpoint
@@ -46,6 +47,7 @@ from scorp_sumo.train.synthetic import SyntheticSceneDataset
 # The paper's warm-up / decay period (steps) and decay factor; the small preset trains for far fewer steps.
 SCHEDULE_PERIOD = {"paper": 3000, "small": 100}
 SCHEDULE_DECAY = {"paper": 0.02, "small": 0.98}
+TOOL = "scorp pretrain"  # the name in RUN/config.json: only scorp pretrain writes (or resumes) there
 
 
 @dataclass(frozen=True)
@@ -64,7 +66,9 @@ class TrainConfig:
                 "preset; 0.98 for small, whose short CPU runs would stall at 2 % of the rate)"})
     grad_clip: float = field(default=1.0, metadata={"help": "gradient-norm clip"})
     seed: int = field(default=0, metadata={"help": "seed of weights, noise and synthetic data"})
-    out: str = field(default="runs/pretrain", metadata={"help": "folder for last.pt, log.csv (and TensorBoard)"})
+    out: str = field(default="runs/pretrain", metadata={
+        "help": "folder for config.json, last.pt, log.csv (and TensorBoard): a new or empty one, or one scorp "
+                "pretrain wrote"})
     resume: str | None = field(default=None, metadata={"help": "checkpoint to resume from"})
     checkpoint_every: int = field(default=500, metadata={"help": "steps between checkpoints"})
     log_every: int = field(default=10, metadata={"help": "steps between log rows"})
@@ -247,6 +251,8 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
         dist.init_process_group("nccl" if device.type == "cuda" else "gloo")
     pcfg = planner_config if planner_config is not None else config.planner_config()
     out = Path(config.out)
+    if rank == 0:  # the process that writes RUN checks it before anything is loaded: a refusal costs nothing
+        check_folder(out, TOOL)
     checkpoint_path = out / "last.pt"
     global_batch = config.batch_size * world  # scenes per step over all processes
     if data is None and config.data:
@@ -272,6 +278,9 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
 
     torch.manual_seed(config.seed)
     resumed = load_checkpoint(config.resume, expect=pcfg) if config.resume else None
+    if rank == 0:  # RUN claimed once every input has been read: a folder holding anything else is refused
+        claim_folder(out, TOOL)
+        write_json(out / MARKER, {"tool": TOOL, "config": dataclasses.asdict(config)})
     if resumed is not None:
         normalizer = ControlNormalizer.from_dict(resumed["normalizer"])
     else:
@@ -309,7 +318,6 @@ def train(config: TrainConfig, data: Iterable[SceneContext] | None = None, plann
 
     writer = None
     if main:
-        out.mkdir(parents=True, exist_ok=True)
         log_path = out / "log.csv"
         new_log = not log_path.exists() or resumed is None
         log_file = log_path.open("w" if new_log else "a", newline="")
