@@ -24,13 +24,14 @@ and seed s's post-trained checkpoint drive the same --episodes held-out episodes
 (with --eval-seeds E...: with each of those, the episodes of all pooled); CR / OR / AS / ADE are the
 episode means of each, and the table gives mean ± std over the seeds (the same on --train-episodes
 training episodes, as many by default, to see whether the objective moves the metrics). Beside it, the
-paired difference post − pre on the same episodes: per seed its mean ± standard error over the episodes,
-and over all seeds' episodes together (a 1-2 point CR difference on 60 episodes is within that error).
-Every episode's scores are kept in OUT/closed_loop.json (by checkpoint digest, scenario names and seed): a
-rerun, or one that was interrupted, drives each only once. The training runs use 480 pairs per update
-step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the policy in a CPU budget, and 1e-4 moves
-it too far for some seeds), a contact costing the rest of the reward horizon and per-CAV credit (the best
-of the variants measured in scorp_sumo/posttrain/update.py).
+paired difference post − pre on the same episodes: per seed its mean ± standard error over the episodes, and
+over all seeds' episodes together (a 1-2 point CR difference on 60 episodes is within that error). The floors
+beside them, on the same episodes and evaluation seeds: log (the CAVs replay the recording), sumo (SUMO's own
+driver) and cv (constant velocity). Every episode's scores are kept in OUT/closed_loop.json (by checkpoint
+digest or baseline, scenario names and seed): a rerun, or one that was interrupted, drives each only once. The
+training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the
+policy in a CPU budget, and 1e-4 moves it too far for some seeds), a contact costing the rest of the reward
+horizon and per-CAV credit (the best of the variants measured in scorp_sumo/posttrain/update.py).
 --best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
 (what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
@@ -71,6 +72,7 @@ BUNDLED = [ROOT / f"networks/sumo/{n}/{n}.sumocfg"
            for n in ("arterial", "intersection", "merge", "grid_actuated", "random_mixed", "spider_routes")]
 GATES = ("none", "0.00,0.06", "0.03,0.06", "0.03,0.09")
 METRICS = ("CR", "OR", "AS", "ADE")
+BASELINES = ("log", "sumo", "cv")  # scored beside the planners on the same episodes
 TOOL = "scripts/posttrain_experiment.py"  # the name in OUT/config.json
 
 
@@ -119,9 +121,11 @@ def log_rows(run: Path) -> list[dict[str, float | str]]:
 
 
 def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], seed: int,
-           candidates: int = 0) -> list[dict[str, float]]:
-    """`closed_loop` rows (`best_of` with ``candidates`` > 0), kept in OUT/closed_loop.json under the checkpoint's
-    digest, the scenarios' names and the seed, written after each: every (checkpoint, episodes) is driven once."""
+           candidates: int = 0, driver: str = "planner") -> list[dict[str, float]]:
+    """`closed_loop` rows (`best_of` with ``candidates`` > 0; a baseline ``driver`` in the planner's place, the
+    checkpoint giving the episodes' settings), kept in OUT/closed_loop.json under the checkpoint's digest (or the
+    baseline's name), the scenarios' names and the seed, written after each: every (driver, episodes) is driven
+    once."""
     cache_file = args.out / "closed_loop.json"
     try:
         cache = json.loads(cache_file.read_text()) if cache_file.is_file() else {}
@@ -130,21 +134,21 @@ def scored(args: argparse.Namespace, checkpoint: Path, scenarios: list[Path], se
     if not checkpoint.is_file():
         sys.exit(f"{checkpoint}: no such checkpoint")
     names = hashlib.sha256("\n".join(p.name for p in scenarios).encode()).hexdigest()[:16]
-    key = f"{file_digest(checkpoint)}|{names}|{seed}|{candidates}"
+    key = f"{file_digest(checkpoint) if driver == 'planner' else driver}|{names}|{seed}|{candidates}"
     if key not in cache:
         tick = time.perf_counter()
         cache[key] = best_of(checkpoint, scenarios, seed, candidates) if candidates else \
-            closed_loop(checkpoint, scenarios, seed)
+            closed_loop(checkpoint, scenarios, seed, driver)
         args.out.mkdir(parents=True, exist_ok=True)
         write_json(cache_file, cache)
-        print(f"  {checkpoint}{f', best of {candidates}' if candidates else ''}: {len(scenarios)} episodes, "
-              f"evaluation seed {seed} ({time.perf_counter() - tick:.0f} s)", flush=True)
+        print(f"  {checkpoint if driver == 'planner' else driver}{f', best of {candidates}' if candidates else ''}: "
+              f"{len(scenarios)} episodes, evaluation seed {seed} ({time.perf_counter() - tick:.0f} s)", flush=True)
     return cache[key]
 
 
-def closed_loop(checkpoint: Path, held: list[Path], seed: int) -> list[dict[str, float]]:
+def closed_loop(checkpoint: Path, held: list[Path], seed: int, driver: str = "planner") -> list[dict[str, float]]:
     planner = Planner.from_checkpoint(checkpoint)
-    return [closed_loop_episode(planner, folder, seed * 1000 + i) for i, folder in enumerate(held)]
+    return [closed_loop_episode(planner, folder, seed * 1000 + i, driver=driver) for i, folder in enumerate(held)]
 
 
 def best_of(checkpoint: Path, held: list[Path], seed: int, candidates: int) -> list[dict[str, float]]:
@@ -211,6 +215,14 @@ def experiment(args: argparse.Namespace, data: list[Path], trained_on: list[Path
             agg = aggregate(rows)
             results[f"{name}, {where}"] = {k: list(agg[k]) for k in METRICS}
             print(f"  {name}: {format_aggregate({k: agg[k] for k in METRICS})}")
+        # The floors a planner is judged against, on the same episodes: the log, SUMO's driver, constant velocity.
+        for driver in BASELINES:
+            rows = [r for e in sorted({e for s in runs for e in (args.eval_seeds or [s])})
+                    for r in scored(args, args.init, scenarios, e, driver=driver)]
+            agg = aggregate(rows)
+            results[f"{driver}, {where}"] = {k: list(agg[k]) for k in METRICS}
+            print(f"  {driver} (episode means over {len(rows)} episodes): "
+                  f"{format_aggregate({k: agg[k] for k in METRICS})}")
         pairs = {s: (results["seeds"][s][f"post-trained, {where}"], results["seeds"][s][f"pre-trained, {where}"])
                  for s in runs}
         results[f"post - pre, {where}"] = {str(s): paired_difference(*p) for s, p in pairs.items()}
