@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from scorp_sumo.evaluate import closed_loop_episode
@@ -27,6 +28,32 @@ def test_log_driver_tracks_the_log_and_the_planner_is_scored_against_it(four_way
         assert row["ADE"] > log["ADE"]  # leaving the log shows in ADE
     with pytest.raises(ValueError, match="driver must be one of"):
         closed_loop_episode(planner, four_way_bundle, seed=0, driver="idm")
+
+
+def test_log_driver_takes_a_cav_out_where_its_log_ends(real_bundle: Path) -> None:
+    """The real record: of the 31 vehicles nearest its SDC, many tracks end within 8 s (WOMD loses the object,
+    and may go on with the same car under a new id). Held at its last pose, such a CAV became a parked car that
+    others drove into: the log row collided at 13 of 31 CAVs, every contact with an agent the log had no pose
+    for. Each CAV is now in the simulation exactly while its log has a pose left, and sits on its log there."""
+    from scorp_sumo.evaluate.closed_loop import EpisodeTrace, drive_episode
+    from scorp_sumo.sim.cosim import CoSim, ScenarioSource, SimConfig
+    from scorp_sumo.sim.env import stack_snapshots
+
+    config = SimConfig(cav_selection="all", max_cavs=32, episode_seconds=8.0)
+    with CoSim(ScenarioSource.open(real_bundle), config) as sim:
+        trace = EpisodeTrace()
+        metrics = drive_episode(sim, "log", None, seed=0, trace=trace)
+        ref, ref_valid = sim.reference  # (A, S - 1, 3), (A, S - 1): the log after the start
+        ctrl, _, valid, *_ = stack_snapshots(trace.snapshots)  # (A, S, 5), (A, S)
+        ended = np.flip(np.cumsum(np.flip(ref_valid, 1), 1), 1) == 0  # (A, S - 1): no logged pose from then on
+        lost = sim.lost_cavs
+    assert ended.any(axis=1).sum() >= 10  # the case is there: tracks that end within the episode
+    assert np.array_equal(valid[:, 1:], ~ended)  # in exactly while its log has a pose left
+    assert {v for v, why in lost.items() if why.startswith("its log ends")} == {
+        v for v, gone in zip(sim.cav_ids, ended.any(axis=1), strict=True) if gone}
+    both = valid[:, 1:] & ref_valid
+    assert np.abs(ctrl[:, 1:, :2][both] - ref[..., :2][both]).max() < 0.01  # where it is, it is on its log
+    assert metrics.values["CR"] < 5.0  # was 41.9 %: one contact is left, with a car SUMO drove on past its log
 
 
 # --- scorp evaluate ---------------------------------------------------------------------------------

@@ -61,7 +61,8 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
                   replan_every: int | None = None, trace: EpisodeTrace | None = None) -> EpisodeMetrics:
     """One episode of ``sim`` (reset here with ``seed``, which also seeds the planner's sampling) with the
     CAVs driven by ``driver``, which decides anew every ``replan_every`` steps (default: the planner's T_a,
-    10 without a planner; at most T_a for the planner driver, which executes that much of each plan).
+    10 without a planner; at most T_a for the planner driver, which executes that much of each plan; the log
+    driver follows the log every step, and a CAV whose log ends leaves the simulation there).
     ``trace``, where given, receives the snapshots and plans."""
     if driver not in DRIVERS:
         raise ValueError(f"driver must be one of {DRIVERS}, got {driver!r}")
@@ -76,6 +77,8 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
     a = len(sim.cav_ids)
     ref, ref_valid = sim.reference
     every = replan_every or (planner.config.exec_steps if planner is not None else 10)
+    if driver == "log":  # the recording decides nothing: followed step by step, each CAV until its log ends
+        every = 1
     if planner is not None and driver == "planner":
         cfg = planner.config
         scene = scene_config(cfg)
@@ -93,7 +96,13 @@ def drive_episode(sim: CoSim, driver: str, planner: Planner | None, seed: int,
         elif driver == "cv":
             plan = constant_velocity_plan(current, steps, dt)
         elif driver == "log":
-            plan = log_plan(current, ref, ref_valid, len(snaps) - 1, steps, dt)
+            k = len(snaps) - 1
+            # A CAV whose log has no pose left in the episode has left the recording: held at its last pose it
+            # would be a parked car the log never had (WOMD ends a track where it loses the object, and may
+            # carry on with the same car under a new id, which then appears on top of it).
+            for vid in np.asarray(sim.cav_ids)[~ref_valid[:, k:].any(axis=1)].tolist():
+                sim.remove_cav(vid, f"its log ends at t={snap.time:.1f} s")
+            plan = log_plan(current, ref, ref_valid, k, steps, dt)
         else:
             ctx, chosen = build_context(snap.agents, roadmap, roadmap.tl_states(snap.tls_states), scene)
             out = planner.plan(ctx, generator=generator)

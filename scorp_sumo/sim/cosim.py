@@ -498,6 +498,16 @@ class CoSim:
                 if vid not in self._lost:
                     self._background.restore_driver(vid)
 
+    def remove_cav(self, vid: str, reason: str) -> None:
+        """Take CAV ``vid`` out of the simulation (invalid from the next step on; `lost_cavs` gives ``reason``):
+        the log driver's CAV whose log has ended, which the log no longer places anywhere."""
+        self._require_running()
+        if vid in self._lost:
+            return
+        with self._sumo("SUMO error while removing a CAV"):
+            libsumo.vehicle.remove(vid)
+        self._lose(vid, reason)
+
     def route_polyline(self, vid: str) -> np.ndarray:
         """(P, 2) centre line of a vehicle's SUMO route from its current lane on, junction lanes included."""
         with self._sumo("SUMO error while reading a route"):
