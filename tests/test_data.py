@@ -207,3 +207,25 @@ def test_controlled_rows_are_a_random_subset_as_in_closed_loop(generated: list[P
     b, k = first.samples[0]
     assert set(chosen[:limit]) == set(controlled_order(first.bundles[b], k, SMALL.num_agents)[:limit])
     assert int(ctx.agent_controlled.sum()) == limit
+
+
+def test_generated_roles_are_of_the_default_cav_classes(tmp_path: Path) -> None:
+    """random_mixed's demand is 30 % trucks and motorcycles: a window whose SDC were a truck would have no CAV
+    to control under the default --cav-classes (evaluation refused it: 'no vehicle to control')."""
+    scenario = ROOT / "networks/sumo/random_mixed/random_mixed.sumocfg"
+    classes = {}
+    for role_classes in ("all", SimConfig.cav_classes):
+        config = GenerateConfig(windows=4, windows_per_run=4, warmup_s=30.0, scales=(1.0,), role_classes=role_classes)
+        out = tmp_path / role_classes
+        names = generate([scenario], out, config, progress=False)
+        assert len(names) == 4
+        classes[role_classes] = []
+        for name in names:  # every role, whatever its class, as a CAV: which classes the roles have
+            with CoSim(ScenarioSource.open(out / name), SimConfig(cav_classes="all")) as sim:
+                sim.reset()
+                assert len(sim.cav_ids) == config.num_predict + 1
+                classes[role_classes] += sim.cav_classes
+    assert set(classes["all"]) > {"passenger"}  # the case is there: roles of other classes
+    assert set(classes[SimConfig.cav_classes]) == {"passenger"}
+    with pytest.raises(ValueError, match="no SUMO vehicle class"):
+        GenerateConfig(role_classes="hovercraft")

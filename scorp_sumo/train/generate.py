@@ -40,6 +40,8 @@ from converters.files import MARKER, claim_folder, write_folder, write_json
 from converters.sumo_net.signals import signal_program_xml
 from converters.sumo_run import sumocfg_xml
 from scorp_sumo.config import add_config_arguments, config_from_args
+from scorp_sumo.sim.cosim import SimConfig
+from scorp_sumo.sim.selection import parse_cav_classes
 
 STATE_FILE = "state.xml"
 TOOL = "scorp generate"  # the name in OUT/config.json: only scorp generate adds bundles there
@@ -66,6 +68,9 @@ class GenerateConfig:
     future_steps: int = field(default=80, metadata={"help": "future steps per window"})
     dt: float = field(default=0.1, metadata={"help": "step length (s)"})
     num_predict: int = field(default=3, metadata={"help": "tracks_to_predict besides the SDC (nearest to it)"})
+    role_classes: str = field(default=SimConfig.cav_classes, metadata={
+        "help": "SUMO vehicle classes the SDC and tracks_to_predict are chosen from, comma-separated, or all: by "
+                "default the co-simulation's default CAV classes, so that evaluating a window controls its roles"})
     workers: int = field(default=1, metadata={"help": "SUMO runs in parallel (one process each)"})
 
     def __post_init__(self) -> None:
@@ -76,6 +81,7 @@ class GenerateConfig:
             raise ValueError("GenerateConfig.scales must be positive")
         if self.warmup_s < 0 or self.stride_s <= 0 or self.dt <= 0 or self.num_predict < 0:
             raise ValueError("GenerateConfig: warmup_s >= 0, stride_s > 0, dt > 0, num_predict >= 0")
+        parse_cav_classes(self.role_classes)  # a clear error for an unknown class
 
     @property
     def window_steps(self) -> int:
@@ -119,6 +125,7 @@ class _Track:
     width: float
     height: float
     speed_factor: float
+    vclass: str  # its SUMO vehicle class
     lane_index: int  # at its first appearance
     lane_pos: float
     route: tuple[str, ...]  # remaining route edges at its first appearance
@@ -212,7 +219,8 @@ def _record(libsumo, from_sumo, tracks: dict[str, _Track], step: int) -> None:
             track = tracks[vid] = _Track(
                 vid, step, libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid),
                 libsumo.vehicletype.getHeight(vtype), libsumo.vehicle.getSpeedFactor(vid),
-                libsumo.vehicle.getLaneIndex(vid), libsumo.vehicle.getLanePosition(vid),
+                libsumo.vehicle.getVehicleClass(vid), libsumo.vehicle.getLaneIndex(vid),
+                libsumo.vehicle.getLanePosition(vid),
                 tuple(route[libsumo.vehicle.getRouteIndex(vid):]))
         fx, fy = libsumo.vehicle.getPosition(vid)
         x, y, h = from_sumo(fx, fy, libsumo.vehicle.getAngle(vid), track.length)
@@ -254,9 +262,11 @@ class _Window:
                                 ).reshape(s, len(tls_ids))
         self.first = np.array([t.first - start for t in self.tracks], np.int64)  # may be < 0
         # Roles: the SDC stays throughout (moving preferred, picked by the seed); tracks_to_predict: the
-        # SDC and the nearest other vehicles that stay throughout.
+        # SDC and the nearest other vehicles that stay throughout; all of them of the role classes.
         rng = np.random.default_rng([job.seed, window])
-        stays = np.flatnonzero(self.valid.all(axis=1))
+        allowed = parse_cav_classes(config.role_classes)
+        eligible = np.array([allowed is None or t.vclass in allowed for t in self.tracks], bool).reshape(n)
+        stays = np.flatnonzero(self.valid.all(axis=1) & eligible)
         moving = stays[np.hypot(*(self.state[stays, -1, :2] - self.state[stays, k, :2]).T) > 5.0]
         pool = moving if moving.size else stays
         self.sdc = int(rng.choice(pool)) if pool.size else -1
