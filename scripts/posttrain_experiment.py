@@ -31,7 +31,7 @@ driver) and cv (constant velocity). Every episode's scores are kept in OUT/close
 digest or baseline, scenario names and seed): a rerun, or one that was interrupted, drives each only once. The
 training runs use 480 pairs per update step at lr 5e-5 (--extra; the paper's 16 at 1e-5 hardly moves the
 policy in a CPU budget, and 1e-4 moves it too far for some seeds), a contact costing the rest of the reward
-horizon and per-CAV credit (the best of the variants measured in scorp_sumo/posttrain/update.py).
+horizon and per-CAV credit (the best of the variants in docs/posttrain-experiments.md).
 --best-of G adds the pre-trained planner with each decision the best of G samples by SUMO-branch R_ENV
 (what the rollouts execute: the target the update pulls the policy toward) on the held-out episodes.
 The ablation runs --ablation-iterations iterations per gate (none, 0.00,0.06, 0.03,0.06, 0.03,0.09) from
