@@ -55,9 +55,7 @@ def main() -> None:
     held_names = generate(held_cfgs, args.work / "held_out",
                           GenerateConfig(windows=10 * len(held_cfgs), windows_per_run=5, seed=1000, workers=2))
     split["train_bundles"], split["held_out_bundles"] = train_names, held_names
-    tmp = args.work / "split.json.tmp"
-    write_json(tmp, split)
-    tmp.replace(args.work / "split.json")
+    write_json(args.work / "split.json", split)
     print(f"{len(train_cfgs)} training networks ({len(train_names)} windows), {len(held_cfgs)} held-out networks "
           f"({len(held_names)} windows) in {time.perf_counter() - t0:.0f} s -> {args.work / 'split.json'}")
     if args.data_only:

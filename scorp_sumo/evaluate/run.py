@@ -374,7 +374,7 @@ def _write_results(plan: Plan, rows: list[dict[str, Any]]) -> dict[str, Any]:
     heading = (f"# Closed-loop evaluation\n\n{len(plan.run_config['scenarios'])} scenario(s) × {config.seeds} "
                f"seed(s); episodes of {sim.episode_seconds:g} s, a decision every {config.replan_every} steps "
                f"({config.replan_every * sim.step_length:g} s); background {sim.background}; CAVs: "
-               f"{sim.cav_selection}, at most {sim.max_cavs}.\n\n{account[0]}")
+               f"{sim.cav_selection}, at most {sim.max_cavs}, of the classes {sim.cav_classes}.\n\n{account[0]}")
     results = {"summary": summary, "episodes": rows, "notes": notes,
                "compared": {"episodes": common, "left_out": [{"scenario": s, "seed": seed, "failed_by": by}
                                                              for (s, seed), by in left_out.items()]}}

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scorp_sumo.metrics.geometry import OffroadMap, cross_overlap, pairwise_overlap
+from scorp_sumo.metrics.geometry import AgentRoads, OffroadMap, cross_overlap, pairwise_overlap
 from scorp_sumo.metrics.motion import KinematicsConfig, infeasible_steps
 
 METRICS = ("CR", "OR", "AS", "ADE", "Kin")
@@ -51,8 +51,8 @@ def _percent(numerator: float, denominator: float) -> float:
 
 
 def episode_metrics(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: np.ndarray, bg_boxes: np.ndarray,
-                    bg_valid: np.ndarray, road: OffroadMap | None, ref_xy: np.ndarray, ref_valid: np.ndarray,
-                    kin: KinematicsConfig | None = None) -> EpisodeMetrics:
+                    bg_valid: np.ndarray, road: OffroadMap | AgentRoads | None, ref_xy: np.ndarray,
+                    ref_valid: np.ndarray, kin: KinematicsConfig | None = None) -> EpisodeMetrics:
     """Metrics of one closed-loop episode.
 
     ctrl_boxes (A, S, 5) [x, y, heading, length, width], ctrl_speed (A, S), ctrl_valid (A, S) of the

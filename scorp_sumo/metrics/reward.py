@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from scorp_sumo.metrics.geometry import OffroadMap, cross_overlap, overlaps_any, overlaps_at_fault
+from scorp_sumo.metrics.geometry import AgentRoads, OffroadMap, cross_overlap, overlaps_any, overlaps_at_fault
 from scorp_sumo.metrics.motion import KinematicsConfig, Routes, constant_velocity, infeasible_steps, progress_steps
 
 TERMS = ("collision", "offroad", "efficiency", "kinematics", "headway")
@@ -101,8 +101,8 @@ def within_headway(boxes: np.ndarray, speed: np.ndarray, valid: np.ndarray, othe
 
 
 def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: np.ndarray, bg_boxes: np.ndarray,
-                    bg_valid: np.ndarray, routes: Routes, road: OffroadMap | None, config: RewardConfig | None = None,
-                    kin: KinematicsConfig | None = None) -> Reward:
+                    bg_valid: np.ndarray, routes: Routes, road: OffroadMap | AgentRoads | None,
+                    config: RewardConfig | None = None, kin: KinematicsConfig | None = None) -> Reward:
     """R_ENV for G candidates from the branch states.
 
     ctrl_boxes (G, A, T, 5) [x, y, heading, length, width], ctrl_speed (G, A, T), ctrl_valid (G, A, T);
@@ -145,7 +145,7 @@ def planning_reward(ctrl_boxes: np.ndarray, ctrl_speed: np.ndarray, ctrl_valid: 
 
 def fast_planning_reward(ctrl_states: np.ndarray, ctrl_size: np.ndarray, ctrl_valid: np.ndarray,
                          bg_state: np.ndarray, bg_size: np.ndarray, bg_valid: np.ndarray, routes: Routes,
-                         road: OffroadMap | None, config: RewardConfig | None = None,
+                         road: OffroadMap | AgentRoads | None, config: RewardConfig | None = None,
                          kin: KinematicsConfig | None = None) -> Reward:
     """R_ENV straight from planned joint trajectories, without SUMO: background agents go on at constant velocity.
 
